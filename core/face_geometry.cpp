@@ -1,0 +1,75 @@
+#include "core/face_geometry.h"
+
+#include <cstdlib>
+
+namespace regrasp {
+namespace {
+
+bool is_zero(const Vec3q& v) { return sgn(v.x) == 0 && sgn(v.y) == 0 && sgn(v.z) == 0; }
+
+bool all_collinear(const std::vector<Vec3q>& polygon) {
+  for (std::size_t k = 2; k < polygon.size(); ++k)
+    if (!is_zero(cross(polygon[1] - polygon[0], polygon[k] - polygon[0]))) return false;
+  return true;
+}
+
+std::string vertex_name(const std::vector<std::size_t>& ids, std::size_t k) {
+  return "vertex " + std::to_string(ids[k]);
+}
+
+}  // namespace
+
+Vec3q newell_normal(const std::vector<Vec3q>& polygon) {
+  Vec3q sum;
+  for (std::size_t k = 0; k < polygon.size(); ++k) sum = sum + cross(polygon[k], polygon[(k + 1) % polygon.size()]);
+  return sum;
+}
+
+Vec3q primitive_integer_vector(const Vec3q& v) {
+  Integer den_lcm = 1;
+  for (const Rational* c : {&v.x, &v.y, &v.z}) mpz_lcm(den_lcm.get_mpz_t(), den_lcm.get_mpz_t(), c->get_den_mpz_t());
+  Integer n[3] = {v.x.get_num() * (den_lcm / v.x.get_den()), v.y.get_num() * (den_lcm / v.y.get_den()),
+                  v.z.get_num() * (den_lcm / v.z.get_den())};
+  Integer g = 0;
+  for (const Integer& c : n) mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), c.get_mpz_t());
+  return {Rational(n[0] / g), Rational(n[1] / g), Rational(n[2] / g)};
+}
+
+std::optional<std::string> convex_polygon_defect(const std::vector<Vec3q>& polygon,
+                                                 const std::vector<std::size_t>& ids) {
+  const std::size_t m = polygon.size();
+  const Vec3q normal = newell_normal(polygon);
+  if (is_zero(normal))
+    return all_collinear(polygon) ? "all vertices are collinear (zero area)"
+                                  : "zero signed area (the polygon overlaps itself)";
+  // A polygon is planar iff every vertex lies on the plane through p_0 orthogonal to Newell's vector
+  // (for a planar polygon that vector is the plane's normal, and it is never zero here).
+  for (std::size_t k = 1; k < m; ++k)
+    if (sgn(dot(normal, polygon[k] - polygon[0])) != 0)
+      return "not planar (" + vertex_name(ids, k) + " is off the plane of the face)";
+  for (std::size_t k = 0; k < m; ++k) {
+    const Vec3q& prev = polygon[(k + m - 1) % m];
+    const Vec3q& next = polygon[(k + 1) % m];
+    const Vec3q in = polygon[k] - prev, out = next - polygon[k];
+    const int turn = sgn(dot(cross(in, out), normal));
+    if (turn < 0) return "not convex (reflex angle at " + vertex_name(ids, k) + ")";
+    if (turn == 0)
+      return sgn(dot(in, out)) > 0
+                 ? "not strictly convex (" + vertex_name(ids, k) + " lies on the straight edge between " +
+                       vertex_name(ids, (k + m - 1) % m) + " and " + vertex_name(ids, (k + 1) % m) + ")"
+                 : "not convex (the boundary folds back at " + vertex_name(ids, k) + ")";
+  }
+  // All turns are strict left turns; the boundary is convex iff it winds once, i.e. iff every vertex
+  // lies strictly left of every edge (a pentagram fails this). Stars need >= 5 vertices.
+  if (m >= 5)
+    for (std::size_t e = 0; e < m; ++e) {
+      const Vec3q& a = polygon[e];
+      const Vec3q edge = polygon[(e + 1) % m] - a;
+      for (std::size_t k = 0; k < m; ++k)
+        if (k != e && k != (e + 1) % m && sgn(dot(cross(edge, polygon[k] - a), normal)) <= 0)
+          return "not convex (the boundary winds around more than once)";
+    }
+  return std::nullopt;
+}
+
+}  // namespace regrasp
