@@ -1,0 +1,298 @@
+#include "graph/graph_json.h"
+
+#include "core/input_error.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <fstream>
+#include <ostream>
+#include <set>
+#include <sstream>
+
+namespace regrasp {
+
+using nlohmann::json;
+
+namespace {
+
+// ---------------------------------------------------------------- writing
+
+json combo_json(const Combo& c) { return json::array({c[0], c[1], c[2], c[3]}); }
+
+json witness_json(const std::optional<Vec3q>& w) {
+  if (!w) return nullptr;
+  return json::array({to_string(w->x), to_string(w->y), to_string(w->z)});
+}
+
+json parameter_json(const MethodParameter& p) {
+  return std::visit([](const auto& value) { return json(value); }, p);
+}
+
+json document(const SwitchingGraph& g) {
+  json doc = json::object();
+  doc["format"] = switching_graph_format;
+  doc["object"] = {{"path", g.object.path}, {"faces", g.object.faces}, {"hash", g.object.hash}};
+  doc["mu"] = to_string(g.mu);
+  json parameters = json::object();
+  for (const auto& [key, value] : g.method.parameters) parameters[key] = parameter_json(value);
+  doc["method"] = {{"name", g.method.name}, {"parameters", parameters}};
+  json& combos = doc["combos"] = json::array();
+  for (const Combo& c : g.combos) combos.push_back(combo_json(c));
+  json& cells = doc["cells"] = json::array();
+  for (const auto& [combo, cell] : g.cells) {
+    json components = cell.components ? json(*cell.components) : json(nullptr);
+    cells.push_back({{"faces", combo_json(combo)},
+                     {"status", to_string(cell.status)},
+                     {"components", components},
+                     {"witness", witness_json(cell.witness)}});
+  }
+  json& links = doc["links"] = json::array();
+  for (const auto& [key, link] : g.links)
+    links.push_back({{"cells", json::array({combo_json(key.first), combo_json(key.second)})},
+                     {"status", to_string(link.status)},
+                     {"witness", witness_json(link.witness)}});
+  doc["stats"] = json(g.stats);
+  doc["timing"] = json(g.timing);
+  return doc;
+}
+
+std::string compact(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
+
+// Top-level keys one per line; the members of second-level objects and arrays one per line, each
+// printed compactly: a cell or a link is one line, so files diff well and stay small.
+void print(std::ostream& out, const json& doc) {
+  out << "{\n";
+  std::size_t k = 0;
+  for (auto it = doc.begin(); it != doc.end(); ++it, ++k) {
+    out << "  " << compact(it.key()) << ": ";
+    const json& v = it.value();
+    if ((v.is_object() || v.is_array()) && !v.empty()) {
+      out << (v.is_object() ? "{\n" : "[\n");
+      std::size_t i = 0;
+      for (auto e = v.begin(); e != v.end(); ++e, ++i) {
+        out << "    ";
+        if (v.is_object()) out << compact(e.key()) << ": ";
+        out << compact(e.value()) << (i + 1 < v.size() ? ",\n" : "\n");
+      }
+      out << "  " << (v.is_object() ? "}" : "]");
+    } else {
+      out << compact(v);
+    }
+    out << (k + 1 < doc.size() ? ",\n" : "\n");
+  }
+  out << "}\n";
+}
+
+// ---------------------------------------------------------------- reading
+
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& where, const std::string& why) const {
+    throw InputError(source_ + ": " + where + ": " + why);
+  }
+
+  const json& member(const json& object, const char* key, const std::string& where) const {
+    auto it = object.find(key);
+    if (it == object.end()) fail(where, std::string("missing key '") + key + "'");
+    return *it;
+  }
+
+  const json& object(const json& parent, const char* key, const std::string& where) const {
+    const json& v = member(parent, key, where);
+    if (!v.is_object()) fail(path(where, key), "expected an object");
+    return v;
+  }
+
+  const json& array(const json& parent, const char* key, const std::string& where) const {
+    const json& v = member(parent, key, where);
+    if (!v.is_array()) fail(path(where, key), "expected an array");
+    return v;
+  }
+
+  std::string text(const json& v, const std::string& where) const {
+    if (!v.is_string()) fail(where, "expected a string");
+    return v.get<std::string>();
+  }
+
+  std::uint64_t count(const json& v, const std::string& where) const {
+    if (!v.is_number_unsigned()) fail(where, "expected a non-negative integer");
+    return v.get<std::uint64_t>();
+  }
+
+  Rational rational(const json& v, const std::string& where) const {
+    std::string t = text(v, where);
+    std::optional<Rational> q = parse_rational(t);
+    if (!q) fail(where, "'" + t + "' is not an exact rational");
+    return *q;
+  }
+
+  std::optional<Vec3q> witness(const json& v, const std::string& where) const {
+    if (v.is_null()) return std::nullopt;
+    if (!v.is_array() || v.size() != 3) fail(where, "expected null or an array of three rational strings");
+    return Vec3q{rational(v[0], where + "[0]"), rational(v[1], where + "[1]"), rational(v[2], where + "[2]")};
+  }
+
+  Combo combo(const json& v, std::size_t faces, const std::string& where) const {
+    if (!v.is_array() || v.size() != 4) fail(where, "expected four face ids");
+    Combo c{};
+    for (std::size_t i = 0; i < 4; ++i) {
+      std::uint64_t id = count(v[i], where + "[" + std::to_string(i) + "]");
+      if (id >= faces)
+        fail(where, "face id " + std::to_string(id) + " out of range (the object has " + std::to_string(faces) +
+                        " faces)");
+      c[i] = static_cast<std::size_t>(id);
+    }
+    if (!std::is_sorted(c.begin(), c.end()) || std::adjacent_find(c.begin(), c.end()) != c.end())
+      fail(where, "face ids must be strictly increasing");
+    return c;
+  }
+
+  CellStatus status(const json& v, const std::string& where) const {
+    std::string t = text(v, where);
+    std::optional<CellStatus> s = parse_cell_status(t);
+    if (!s) fail(where, "unknown status '" + t + "' (expected interior, touching or empty)");
+    return *s;
+  }
+
+  MethodParameter parameter(const json& v, const std::string& where) const {
+    if (v.is_number_unsigned()) return v.get<std::uint64_t>();
+    if (v.is_string()) return v.get<std::string>();
+    if (v.is_array()) {
+      std::vector<std::string> items;
+      for (std::size_t i = 0; i < v.size(); ++i) items.push_back(text(v[i], where + "[" + std::to_string(i) + "]"));
+      return items;
+    }
+    fail(where, "expected a non-negative integer, a string or an array of strings");
+  }
+
+  static std::string path(const std::string& where, const std::string& key) {
+    return where.empty() ? key : where + "." + key;
+  }
+  static std::string index(const std::string& where, std::size_t i) { return where + "[" + std::to_string(i) + "]"; }
+
+  SwitchingGraph graph(const json& doc, const ObjectInfo* expected) const {
+    if (!doc.is_object()) fail("document", "expected a JSON object");
+    std::string format = text(member(doc, "format", "document"), "format");
+    if (format != switching_graph_format)
+      fail("format", "unknown format '" + format + "' (expected " + switching_graph_format + ")");
+
+    SwitchingGraph g;
+    const json& object_json = object(doc, "object", "document");
+    g.object.path = text(member(object_json, "path", "object"), "object.path");
+    g.object.faces = count(member(object_json, "faces", "object"), "object.faces");
+    g.object.hash = text(member(object_json, "hash", "object"), "object.hash");
+    if (expected) {
+      if (g.object.faces != expected->faces)
+        fail("object.faces", std::to_string(g.object.faces) + " faces, but the object " + expected->path + " has " +
+                                 std::to_string(expected->faces) + " (the graph belongs to another object)");
+      if (g.object.hash != expected->hash)
+        fail("object.hash", "geometry hash " + g.object.hash + " does not match " + expected->hash + " of " +
+                                expected->path + " (the graph belongs to another object)");
+    }
+
+    g.mu = rational(member(doc, "mu", "document"), "mu");
+    if (g.mu <= 0) fail("mu", "must be positive");
+
+    const json& method = object(doc, "method", "document");
+    g.method.name = text(member(method, "name", "method"), "method.name");
+    const json& parameters = object(method, "parameters", "method");
+    for (auto it = parameters.begin(); it != parameters.end(); ++it)
+      g.method.parameters[it.key()] = parameter(it.value(), "method.parameters." + it.key());
+
+    const json& combos = array(doc, "combos", "document");
+    for (std::size_t i = 0; i < combos.size(); ++i) {
+      Combo c = combo(combos[i], g.object.faces, index("combos", i));
+      if (!g.combos.empty() && !(g.combos.back() < c)) fail(index("combos", i), "combos must be sorted and distinct");
+      g.combos.push_back(c);
+    }
+
+    const json& cells = array(doc, "cells", "document");
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      std::string where = index("cells", i);
+      const json& e = cells[i];
+      if (!e.is_object()) fail(where, "expected an object");
+      Combo c = combo(member(e, "faces", where), g.object.faces, where + ".faces");
+      if (!std::binary_search(g.combos.begin(), g.combos.end(), c)) fail(where + ".faces", "not one of the combos");
+      Cell cell;
+      cell.status = status(member(e, "status", where), where + ".status");
+      const json& components = member(e, "components", where);
+      if (!components.is_null()) cell.components = count(components, where + ".components");
+      cell.witness = witness(member(e, "witness", where), where + ".witness");
+      if (!g.cells.emplace(c, std::move(cell)).second) fail(where, "the cell appears twice");
+    }
+
+    const json& links = array(doc, "links", "document");
+    for (std::size_t i = 0; i < links.size(); ++i) {
+      std::string where = index("links", i);
+      const json& e = links[i];
+      if (!e.is_object()) fail(where, "expected an object");
+      const json& ends = member(e, "cells", where);
+      if (!ends.is_array() || ends.size() != 2) fail(where + ".cells", "expected two combos");
+      Combo a = combo(ends[0], g.object.faces, where + ".cells[0]");
+      Combo b = combo(ends[1], g.object.faces, where + ".cells[1]");
+      if (!shares_three_faces(a, b)) fail(where + ".cells", "the two combos must share exactly three faces");
+      if (!g.cells.count(a) || !g.cells.count(b)) fail(where + ".cells", "both ends must be cells");
+      Link link;
+      link.status = status(member(e, "status", where), where + ".status");
+      link.witness = witness(member(e, "witness", where), where + ".witness");
+      if (!g.links.emplace(make_link_key(a, b), std::move(link)).second) fail(where, "the link appears twice");
+    }
+
+    const json& stats = object(doc, "stats", "document");
+    for (auto it = stats.begin(); it != stats.end(); ++it) g.stats[it.key()] = count(it.value(), "stats." + it.key());
+    // The counts derived from the data must agree with it (a truncated or edited file fails here).
+    SwitchingGraph derived;
+    derived.combos = g.combos;
+    derived.cells = g.cells;
+    derived.links = g.links;
+    update_counts(derived);
+    for (const auto& [key, value] : derived.stats) {
+      auto it = g.stats.find(key);
+      if (it != g.stats.end() && it->second != value)
+        fail("stats." + key, std::to_string(it->second) + " but the file lists " + std::to_string(value));
+    }
+
+    const json& timing = object(doc, "timing", "document");
+    for (auto it = timing.begin(); it != timing.end(); ++it) {
+      if (!it.value().is_number()) fail("timing." + it.key(), "expected a number of seconds");
+      g.timing[it.key()] = it.value().get<double>();
+    }
+    return g;
+  }
+
+ private:
+  std::string source_;
+};
+
+}  // namespace
+
+void write_switching_graph(std::ostream& out, const SwitchingGraph& g) { print(out, document(g)); }
+
+std::string switching_graph_json(const SwitchingGraph& g) {
+  std::ostringstream out;
+  write_switching_graph(out, g);
+  return out.str();
+}
+
+SwitchingGraph read_switching_graph(std::istream& in, const std::string& source, const ObjectInfo* expected) {
+  json doc;
+  try {
+    doc = json::parse(in);
+  } catch (const json::parse_error& e) {
+    std::string what = e.what();
+    std::size_t tag = what.find("] ");  // drop nlohmann's "[json.exception.parse_error.101] " prefix
+    throw InputError(source + ": not valid JSON: " + (tag == std::string::npos ? what : what.substr(tag + 2)));
+  }
+  return Reader(source).graph(doc, expected);
+}
+
+SwitchingGraph read_switching_graph_file(const std::string& path, const ObjectInfo* expected) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open switching graph file");
+  return read_switching_graph(in, path, expected);
+}
+
+}  // namespace regrasp

@@ -1,0 +1,82 @@
+#include "graph/switching_graph.h"
+
+#include <algorithm>
+#include <iterator>
+
+namespace regrasp {
+
+const char* to_string(CellStatus status) {
+  switch (status) {
+    case CellStatus::interior: return "interior";
+    case CellStatus::touching: return "touching";
+    case CellStatus::empty: return "empty";
+  }
+  return "?";
+}
+
+std::optional<CellStatus> parse_cell_status(const std::string& text) {
+  for (CellStatus s : {CellStatus::interior, CellStatus::touching, CellStatus::empty})
+    if (text == to_string(s)) return s;
+  return std::nullopt;
+}
+
+namespace {
+
+std::size_t common_faces(const Combo& a, const Combo& b) {
+  std::array<std::size_t, 4> common{};
+  return static_cast<std::size_t>(
+      std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), common.begin()) - common.begin());
+}
+
+}  // namespace
+
+bool shares_three_faces(const Combo& a, const Combo& b) { return common_faces(a, b) == 3; }
+
+LinkKey make_link_key(const Combo& a, const Combo& b) { return a < b ? LinkKey{a, b} : LinkKey{b, a}; }
+
+std::array<std::size_t, 5> link_faces(const LinkKey& link) {
+  std::array<std::size_t, 5> faces{};
+  std::set_union(link.first.begin(), link.first.end(), link.second.begin(), link.second.end(), faces.begin());
+  return faces;
+}
+
+const Cell* find_cell(const SwitchingGraph& g, const Combo& combo) {
+  auto it = g.cells.find(combo);
+  return it == g.cells.end() ? nullptr : &it->second;
+}
+
+const Link* find_link(const SwitchingGraph& g, const Combo& a, const Combo& b) {
+  auto it = g.links.find(make_link_key(a, b));
+  return it == g.links.end() ? nullptr : &it->second;
+}
+
+void update_counts(SwitchingGraph& g) {
+  g.stats["combos"] = g.combos.size();
+  g.stats["cells"] = g.cells.size();
+  g.stats["links"] = g.links.size();
+  for (CellStatus s : {CellStatus::interior, CellStatus::touching, CellStatus::empty}) {
+    auto has = [s](const auto& entry) { return entry.second.status == s; };
+    g.stats[std::string("cells_") + to_string(s)] =
+        static_cast<std::uint64_t>(std::count_if(g.cells.begin(), g.cells.end(), has));
+    g.stats[std::string("links_") + to_string(s)] =
+        static_cast<std::uint64_t>(std::count_if(g.links.begin(), g.links.end(), has));
+  }
+}
+
+AdjacencyGraph adjacency_graph(const SwitchingGraph& g, bool include_touching) {
+  auto accepted = [include_touching](CellStatus s) {
+    return s == CellStatus::interior || (include_touching && s == CellStatus::touching);
+  };
+  AdjacencyGraph graph;
+  std::map<Combo, AdjacencyGraph::vertex_descriptor> vertex;
+  for (const auto& [combo, cell] : g.cells)
+    if (accepted(cell.status)) vertex.emplace(combo, boost::add_vertex(AdjacencyVertex{combo}, graph));
+  for (const auto& [key, link] : g.links) {
+    if (!accepted(link.status)) continue;
+    auto a = vertex.find(key.first), b = vertex.find(key.second);
+    if (a != vertex.end() && b != vertex.end()) boost::add_edge(a->second, b->second, AdjacencyEdge{key}, graph);
+  }
+  return graph;
+}
+
+}  // namespace regrasp

@@ -1,0 +1,103 @@
+// The switching graph of SPEC §4 as plain data: combos, the focus cells keyed by combo, the links
+// between cells sharing three faces, and what the run did (method, parameters, counts, timing).
+#pragma once
+
+#include "core/combos.h"
+#include "core/rational.h"
+#include "core/vec3.h"
+
+#include <boost/graph/adjacency_list.hpp>
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace regrasp {
+
+// The exact classification of a focus cell or a link (SPEC §3).
+enum class CellStatus { interior, touching, empty };
+
+const char* to_string(CellStatus status);
+std::optional<CellStatus> parse_cell_status(const std::string& text);
+
+// Which object the graph belongs to: the file as named, its face count and the geometry hash.
+struct ObjectInfo {
+  std::string path;
+  std::size_t faces = 0;
+  std::string hash;
+  friend bool operator==(const ObjectInfo&, const ObjectInfo&) = default;
+};
+
+// A method parameter: a count or seed, a text (names, rationals), or a list of texts (a point).
+using MethodParameter = std::variant<std::uint64_t, std::string, std::vector<std::string>>;
+
+struct MethodInfo {
+  std::string name;                                   // "sampling", "exact", "faceted", ...
+  std::map<std::string, MethodParameter> parameters;  // everything needed to repeat the run
+  friend bool operator==(const MethodInfo&, const MethodInfo&) = default;
+};
+
+struct Cell {
+  CellStatus status = CellStatus::interior;
+  std::optional<Vec3q> witness;             // interior: strictly inside all four union volumes
+  std::optional<std::size_t> components;    // connected components; unknown for sampling
+  friend bool operator==(const Cell&, const Cell&) = default;
+};
+
+struct Link {
+  CellStatus status = CellStatus::interior;
+  std::optional<Vec3q> witness;             // interior: strictly inside all five union volumes
+  friend bool operator==(const Link&, const Link&) = default;
+};
+
+// The two combos of a link, first < second (lexicographic order of face ids).
+using LinkKey = std::pair<Combo, Combo>;
+
+struct SwitchingGraph {
+  ObjectInfo object;
+  Rational mu;
+  MethodInfo method;
+  std::vector<Combo> combos;                  // every combo, sorted
+  std::map<Combo, Cell> cells;                // the cells the method classified (a subset of combos)
+  std::map<LinkKey, Link> links;              // the links it classified (both ends are cells)
+  std::map<std::string, std::uint64_t> stats; // counts: see papers/switching-graph-format.md
+  std::map<std::string, double> timing;       // seconds per stage; the only part that varies between runs
+  friend bool operator==(const SwitchingGraph&, const SwitchingGraph&) = default;
+};
+
+// True iff the two combos have exactly three faces in common.
+bool shares_three_faces(const Combo& a, const Combo& b);
+// The key of the link between a and b (in either order). Precondition: shares_three_faces(a, b).
+LinkKey make_link_key(const Combo& a, const Combo& b);
+// The five faces of a link, sorted.
+std::array<std::size_t, 5> link_faces(const LinkKey& link);
+
+const Cell* find_cell(const SwitchingGraph& g, const Combo& combo);
+const Link* find_link(const SwitchingGraph& g, const Combo& a, const Combo& b);
+
+// Sets the counts derived from the data: combos, cells, cells_<status>, links, links_<status>.
+// Method-specific counts (samples, tests, ...) are left as they are.
+void update_counts(SwitchingGraph& g);
+
+// The graph for search (Boost.Graph), in the spirit of OMPL's PlannerDataGraph: one vertex per cell
+// whose status is accepted, one edge per accepted link between two such vertices.
+struct AdjacencyVertex {
+  Combo combo;
+};
+struct AdjacencyEdge {
+  LinkKey link;
+};
+using AdjacencyGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, AdjacencyVertex,
+                                             AdjacencyEdge>;
+
+// Inputs: g; include_touching adds touching cells and links (SPEC §3 leaves them out by default).
+// Output: vertices in the order of g.cells, edges in the order of g.links.
+AdjacencyGraph adjacency_graph(const SwitchingGraph& g, bool include_touching = false);
+
+}  // namespace regrasp
