@@ -1,12 +1,15 @@
 // The union volume U of a face (paper Definition 2, SPEC §3): every x whose inverted double
 // friction cone meets the face, U = P+ ∪ P-, P± = F ⊕ (±K). Membership is decided exactly.
+//
+// With h' = (x - v_0)·N the scaled height: x in U iff dist(pi(x), F)^2 |N|^2 <= mu^2 h'^2, and
+// P± = U ∩ {±h' >= 0}. Derivation, boundary cases and the filter's proof: papers/union-volume.md.
 #pragma once
 
+#include "core/face_regions.h"
 #include "core/location.h"
-#include "core/polyhedron.h"
+#include "core/union_volume_filter.h"
 
 #include <cstddef>
-#include <memory>
 
 namespace regrasp {
 
@@ -14,27 +17,34 @@ enum class Side { above = 1, below = -1 };  // P+ (h >= 0, inside the object's s
 
 class UnionVolume {
  public:
+  // mu >= 0 (InputError otherwise); the face must be convex with its internal normal.
   UnionVolume(const Polyhedron& polyhedron, std::size_t face, const Rational& mu);
 
-  // x in U: dist(pi(x), F)^2 <= mu^2 h(x)^2. `boundary` when equality holds.
+  // x in U. `boundary` iff x is on the boundary of the closed set U: the inequality is an equality
+  // and pi(x) is not inside the open polygon (on the plane, U holds exactly F, whose relative
+  // interior is interior to U).
   Location locate(const Vec3q& x) const;
-  // x in P± = U ∩ {±h >= 0}.
+  // x in P± = U ∩ {±h >= 0}. On the plane P± holds exactly F, all of it boundary.
   Location locate(const Vec3q& x, Side side) const;
-  // Fast membership for points given exactly as doubles (the sampling hot path): a certified
-  // floating-point filter, with the exact test behind it. Closed set: boundary counts as inside.
-  bool contains(const Vec3d& x) const;
+  // Fast membership for points given exactly as doubles (the sampling hot path): the certified
+  // filter, with the exact test behind it. Closed set: boundary counts as inside.
+  bool contains(const Vec3d& x) const {
+    const FilterVerdict v = filter_(x);
+    return v == FilterVerdict::uncertain ? contains_exactly(x) : v == FilterVerdict::inside;
+  }
 
-  std::size_t face() const;
+  std::size_t face() const { return face_; }
+  const Rational& mu() const { return mu_; }
+  const FacePolygon& polygon() const { return polygon_; }
+  const UnionVolumeFilter& filter() const { return filter_; }
 
  private:
-  struct Data;
-  std::shared_ptr<const Data> data_;
-};
+  bool contains_exactly(const Vec3d& x) const;
 
-// The independent contact region R(x) = F ∩ Disk(pi(x), mu |h(x)|) of x on the face of `u`.
-// Non-empty iff x is in U. `p` must lie in the face's plane (checked exactly).
-bool in_contact_region(const UnionVolume& u, const Vec3q& x, const Vec3q& p);
-// The point of F nearest to pi(x): a rational point of R(x) whenever R(x) is non-empty.
-Vec3q nearest_contact_point(const UnionVolume& u, const Vec3q& x);
+  std::size_t face_;
+  Rational mu_, mu_sq_;
+  FacePolygon polygon_;
+  UnionVolumeFilter filter_;
+};
 
 }  // namespace regrasp
