@@ -42,11 +42,16 @@ std::optional<std::string> convex_polygon_defect(const std::vector<Vec3q>& polyg
   if (is_zero(normal))
     return all_collinear(polygon) ? "all vertices are collinear (zero area)"
                                   : "zero signed area (the polygon overlaps itself)";
-  // A polygon is planar iff every vertex lies on the plane through p_0 orthogonal to Newell's vector
-  // (for a planar polygon that vector is the plane's normal, and it is never zero here).
+  // Planar iff every vertex lies on the plane of p_0, p_1 and the first p_b off their line (it
+  // exists: the points are distinct and not all collinear); the message names four non-coplanar ones.
+  const std::size_t a = 1;
+  std::size_t b = 2;
+  while (is_zero(cross(polygon[a] - polygon[0], polygon[b] - polygon[0]))) ++b;
+  const Vec3q plane_normal = cross(polygon[a] - polygon[0], polygon[b] - polygon[0]);
   for (std::size_t k = 1; k < m; ++k)
-    if (sgn(dot(normal, polygon[k] - polygon[0])) != 0)
-      return "not planar (" + vertex_name(ids, k) + " is off the plane of the face)";
+    if (sgn(dot(plane_normal, polygon[k] - polygon[0])) != 0)
+      return "not planar (vertices " + std::to_string(ids[0]) + ", " + std::to_string(ids[a]) + ", " +
+             std::to_string(ids[b]) + " and " + std::to_string(ids[k]) + " are not coplanar)";
   for (std::size_t k = 0; k < m; ++k) {
     const Vec3q& prev = polygon[(k + m - 1) % m];
     const Vec3q& next = polygon[(k + 1) % m];
