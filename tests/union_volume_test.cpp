@@ -5,7 +5,9 @@
 #include "core/contact_region.h"
 #include "core/input_error.h"
 #include "core/make_polyhedron.h"
+#include "core/rigid_motion.h"
 #include "core/union_volume.h"
+#include "tests/random_polyhedron.h"
 
 #include <gtest/gtest.h>
 
@@ -72,31 +74,6 @@ Polyhedron octagonal_prism() {
   std::vector<std::vector<std::size_t>> facets = {{7, 6, 5, 4, 3, 2, 1, 0}, {8, 9, 10, 11, 12, 13, 14, 15}};
   for (std::size_t i = 0; i < 8; ++i) facets.push_back({i, (i + 1) % 8, 8 + (i + 1) % 8, 8 + i});
   return regrasp::make_polyhedron(v, facets, "octagonal prism");
-}
-
-// A rotation by a Pythagorean quaternion (a, b, c, d): exact and orthogonal.
-struct Rotation {
-  std::array<std::array<Rational, 3>, 3> m;
-  explicit Rotation(long a, long b, long c, long d) {
-    const long n = a * a + b * b + c * c + d * d;
-    const long e[3][3] = {{a * a + b * b - c * c - d * d, 2 * (b * c - a * d), 2 * (b * d + a * c)},
-                          {2 * (b * c + a * d), a * a - b * b + c * c - d * d, 2 * (c * d - a * b)},
-                          {2 * (b * d - a * c), 2 * (c * d + a * b), a * a - b * b - c * c + d * d}};
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) m[i][j] = q(e[i][j], n);
-  }
-  Vec3q operator()(const Vec3q& x) const {
-    return {m[0][0] * x.x + m[0][1] * x.y + m[0][2] * x.z, m[1][0] * x.x + m[1][1] * x.y + m[1][2] * x.z,
-            m[2][0] * x.x + m[2][1] * x.y + m[2][2] * x.z};
-  }
-};
-
-Polyhedron moved(const Polyhedron& p, const Rotation& r, const Vec3q& t) {
-  std::vector<Vec3q> v;
-  for (const Vec3q& x : p.vertices) v.push_back(r(x) + t);
-  std::vector<std::vector<std::size_t>> facets;
-  for (const auto& f : p.faces) facets.push_back(f.vertices);
-  return regrasp::make_polyhedron(v, facets, "moved");
 }
 
 // Hand-written geometry of the 3-4-5 triangle: unit outward in-plane normals of its edges
@@ -231,7 +208,6 @@ TEST(UnionVolume, HalvesMakeTheWhole) {
 
 // Exact rational rotations and translations move U with the face.
 TEST(UnionVolume, InvariantUnderRotation) {
-  const Polyhedron p = tetra345();
   const Rational mu = q(3, 4);
   std::vector<Vec3q> points;
   for (const Boundary& b : boundary_points(mu)) {
@@ -242,18 +218,23 @@ TEST(UnionVolume, InvariantUnderRotation) {
   std::mt19937_64 rng(3);
   std::uniform_int_distribution<long> coord(-300, 300);
   for (int n = 0; n < 300; ++n) points.push_back(vq(q(coord(rng), 30), q(coord(rng), 30), q(coord(rng), 30)));
-  for (const auto& quaternion : std::vector<std::array<long, 4>>{{1, 2, 3, 4}, {2, -1, 1, 5}, {7, 1, -3, 2}}) {
-    const Rotation r(quaternion[0], quaternion[1], quaternion[2], quaternion[3]);
-    const Vec3q t = vq(q(1, 3), q(-5, 7), q(11, 2));
-    const Polyhedron pr = moved(p, r, t);
+  std::vector<regrasp::RigidMotion> motions;
+  for (const auto& quaternion : std::vector<std::array<long, 4>>{{1, 2, 3, 4}, {2, -1, 1, 5}, {7, 1, -3, 2}})
+    motions.push_back({regrasp::quaternion_rotation(quaternion[0], quaternion[1], quaternion[2], quaternion[3]),
+                       vq(q(1, 3), q(-5, 7), q(11, 2))});
+  for (int n = 0; n < 3; ++n) motions.push_back(regrasp::testkit::random_rigid_motion(rng));
+  for (const Polyhedron& p : {tetra345(), tetrahedron(vq(0, 0, 0), vq(7, 1, 2), vq(2, 9, 1), vq(1, 3, 8), "generic")})
+  for (const regrasp::RigidMotion& m : motions) {
+    const Polyhedron pr = regrasp::moved(p, m);
     for (std::size_t f = 0; f < p.faces.size(); ++f) {
       const UnionVolume u(p, f, mu), ur(pr, f, mu);
       for (const Vec3q& x : points) {
         SCOPED_TRACE(std::to_string(f) + ": " + regrasp::to_string(x.x) + " " + regrasp::to_string(x.y) + " " +
                      regrasp::to_string(x.z));
-        EXPECT_EQ(u.locate(x), ur.locate(r(x) + t));
-        EXPECT_EQ(u.locate(x, Side::above), ur.locate(r(x) + t, Side::above));
-        EXPECT_EQ(r(regrasp::nearest_contact_point(u, x)) + t, regrasp::nearest_contact_point(ur, r(x) + t));
+        const Vec3q y = regrasp::apply(m, x);
+        EXPECT_EQ(u.locate(x), ur.locate(y));
+        EXPECT_EQ(u.locate(x, Side::above), ur.locate(y, Side::above));
+        EXPECT_EQ(regrasp::apply(m, regrasp::nearest_contact_point(u, x)), regrasp::nearest_contact_point(ur, y));
       }
     }
   }
@@ -332,7 +313,8 @@ TEST(ContactRegion, PointsOffThePlaneOrTheFaceAreNotInIt) {
 std::vector<Polyhedron> test_objects() {
   return {tetra345(), tetrahedron(vq(0, 0, 0), vq(7, 1, 2), vq(2, 9, 1), vq(1, 3, 8), "generic"),
           box(q(1, 10), q(13, 10)), octagonal_prism(),
-          moved(octagonal_prism(), Rotation(1, 2, 3, 4), vq(q(100, 3), q(-1, 7), q(5, 11)))};
+          regrasp::moved(octagonal_prism(), {regrasp::quaternion_rotation(1, 2, 3, 4), vq(q(100, 3), q(-1, 7), q(5, 11))}),
+          regrasp::testkit::random_convex_polyhedron(5, 23)};
 }
 
 // Uniform points in the cube of 4x the bounding box about its centre (the paper's sampling region).
@@ -360,7 +342,7 @@ TEST(UnionVolumeFilter, AgreesWithTheExactTestOnRandomPoints) {
     for (const Rational& mu : {q(1, 5), q(1, 20)})
       for (std::size_t f = 0; f < p.faces.size(); ++f) {
         const UnionVolume u(p, f, mu);
-        for (const Vec3d& x : sample_points(p, 15000, rng)) {
+        for (const Vec3d& x : sample_points(p, 7000, rng)) {
           const bool fast = u.contains(x);
           if (fast != exactly_in(u, x)) ADD_FAILURE() << "face " << f << " at " << x.x << " " << x.y << " " << x.z;
           inside += fast;

@@ -1,10 +1,12 @@
 // Point-in-union-volume throughput (issue 3, item 4: >= 2e7 tests per second per core): the filtered
 // contains(Vec3d) over every face of a 42-face object, the exact locate alone, and the filter's share.
 //
-// Objects: a bipyramid over a 21-gon (42 triangles) and a 40-gon prism (40 quadrilaterals, two 40-gons),
-// both with exact rational vertices; points uniform in the cube of 4x the bounding box about its centre.
+// Objects: a bipyramid over a 21-gon (42 triangles), a 40-gon prism (40 quadrilaterals, two 40-gons)
+// and a random convex hull with 42 triangles, all with exact rational vertices; points uniform in the
+// cube of 4x the bounding box about its centre (the paper's sampling region).
 #include "core/make_polyhedron.h"
 #include "core/union_volume.h"
+#include "tests/random_polyhedron.h"
 
 #include <benchmark/benchmark.h>
 
@@ -58,9 +60,10 @@ Polyhedron prism(int n) {
   return make_polyhedron(v, facets, "prism");
 }
 
+// 0: bipyramid, 1: prism, 2: the convex hull of 23 random points of a sphere (42 triangles).
 const Polyhedron& object(int which) {
-  static const Polyhedron b = bipyramid(21), p = prism(40);
-  return which == 0 ? b : p;
+  static const Polyhedron objects[] = {bipyramid(21), prism(40), testkit::random_convex_polyhedron(5, 23)};
+  return objects[which];
 }
 
 std::vector<UnionVolume> volumes(const Polyhedron& p) {
@@ -99,7 +102,7 @@ void BM_Contains(benchmark::State& state) {
   state.counters["faces"] = static_cast<double>(u.size());
   state.counters["inside_share"] = static_cast<double>(inside) / static_cast<double>(state.iterations() * x.size() * u.size());
 }
-BENCHMARK(BM_Contains)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Contains)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 // The exact test alone, on the same kind of points given as rationals.
 void BM_LocateExact(benchmark::State& state) {
@@ -116,7 +119,7 @@ void BM_LocateExact(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * x.size() * u.size()));
 }
-BENCHMARK(BM_LocateExact)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LocateExact)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 // The share of calls the filter settles without the exact test.
 void BM_FilterShare(benchmark::State& state) {
@@ -134,7 +137,7 @@ void BM_FilterShare(benchmark::State& state) {
   state.counters["deferred"] = static_cast<double>(deferred);
   state.counters["settled_share"] = 1 - static_cast<double>(deferred) / calls;
 }
-BENCHMARK(BM_FilterShare)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FilterShare)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
