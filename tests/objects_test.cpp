@@ -3,7 +3,9 @@
 #include "apps/tools/bundled_objects.h"
 #include "core/convex_hull.h"
 #include "core/input_error.h"
+#include "core/make_polyhedron.h"
 #include "core/object_properties.h"
+#include "core/read_polyhedron.h"
 #include "core/rigid_motion.h"
 #include "core/volume.h"
 #include "tests/random_polyhedron.h"
@@ -12,6 +14,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <set>
@@ -220,6 +225,52 @@ TEST(BundledObjects, TheSetCoversWhatTheIssueAsks) {
   EXPECT_GE(non_convex, 2u);
   EXPECT_GE(with_polygons, 2u);
   EXPECT_GE(largest, 150u);
+}
+
+// The claim of the README: no two edge-adjacent faces are coplanar, so merging changes nothing.
+TEST(BundledObjects, MergingCoplanarFacetsLeavesThemUnchanged) {
+  for (const auto& object : objects::bundled_objects()) {
+    SCOPED_TRACE(object.file);
+    std::vector<std::vector<std::size_t>> facets;
+    for (const Face& f : object.polyhedron.faces) facets.push_back(f.vertices);
+    EXPECT_EQ(make_polyhedron(object.polyhedron.vertices, facets, object.file, {.merge_coplanar = true}).faces.size(),
+              object.polyhedron.faces.size());
+  }
+}
+
+const std::filesystem::path objects_directory = std::filesystem::path(REGRASP_SOURCE_DIR) / "data" / "objects";
+
+std::string file_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(BundledObjects, CommittedFilesAreExactlyWhatTheGeneratorWrites) {
+  const auto objects = objects::bundled_objects();
+  std::set<std::string> generated;
+  for (const auto& object : objects) {
+    SCOPED_TRACE(object.file);
+    generated.insert(object.file);
+    EXPECT_EQ(file_text(objects_directory / object.file), objects::off_text(object.polyhedron));
+  }
+  EXPECT_EQ(file_text(objects_directory / "README.md"), objects::readme_text(objects));
+  std::set<std::string> committed;
+  for (const auto& entry : std::filesystem::directory_iterator(objects_directory))
+    if (entry.path().extension() == ".off") committed.insert(entry.path().filename().string());
+  EXPECT_EQ(committed, generated);  // no stale object left behind
+}
+
+TEST(BundledObjects, FilesLoadAsTheObjectsTheyWereWrittenFrom) {
+  for (const auto& object : objects::bundled_objects()) {
+    SCOPED_TRACE(object.file);
+    const Polyhedron loaded = read_polyhedron((objects_directory / object.file).string());
+    EXPECT_EQ(loaded.vertices, object.polyhedron.vertices);
+    ASSERT_EQ(loaded.faces.size(), object.polyhedron.faces.size());
+    for (std::size_t f = 0; f < loaded.faces.size(); ++f) {
+      EXPECT_EQ(loaded.faces[f].vertices, object.polyhedron.faces[f].vertices);
+      EXPECT_EQ(loaded.faces[f].normal, object.polyhedron.faces[f].normal);
+    }
+  }
 }
 
 // Analytic volumes: the cube (±1)^3 is 8; the tetrahedron cuts four corners of volume 4/3 from it;
