@@ -227,6 +227,16 @@ TEST(BundledObjects, TheSetCoversWhatTheIssueAsks) {
   EXPECT_GE(largest, 150u);
 }
 
+// A convex object is the hull of its own vertices, face for face; a non-convex one is not.
+TEST(BundledObjects, ConvexOnesAreTheHullsOfTheirVertices) {
+  for (const auto& object : objects::bundled_objects()) {
+    SCOPED_TRACE(object.file);
+    const bool is_own_hull =
+        face_point_sets(convex_hull_polyhedron(object.polyhedron.vertices)) == face_point_sets(object.polyhedron);
+    EXPECT_EQ(is_own_hull, object.convex);
+  }
+}
+
 // The claim of the README: no two edge-adjacent faces are coplanar, so merging changes nothing.
 TEST(BundledObjects, MergingCoplanarFacetsLeavesThemUnchanged) {
   for (const auto& object : objects::bundled_objects()) {
