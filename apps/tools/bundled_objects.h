@@ -120,15 +120,6 @@ inline Polyhedron star_prism() {
   return folded_prism(star, pieces, top, negated(top), "paper-d");
 }
 
-// A random convex hull with exactly `faces` faces: the first seed from `seed` on whose hull of
-// `points` shell points (radius 1000) has that many faces.
-inline Polyhedron random_hull_with_faces(std::size_t faces, int points, unsigned seed) {
-  for (;; ++seed) {
-    Polyhedron p = testkit::random_convex_polyhedron(seed, points);
-    if (p.faces.size() == faces) return p;
-  }
-}
-
 inline std::string random_hull_how(int points, unsigned seed) {
   return "hull of " + std::to_string(points) + " random integer points with 999² < x² + y² + z² ≤ 1000², seed " +
          std::to_string(seed) + " (tests/random_polyhedron.h)";
@@ -171,11 +162,11 @@ inline std::vector<BundledObject> bundled_objects() {
        hull(signed_permutations({0, 1, 2}))},
       {"rhombic-dodecahedron.off", "hull of (±1,±1,±1) and the permutations of (±2,0,0) (Catalan solid)", true,
        hull(rhombic_dodecahedron_points())},
-      {"random-20.off", random_hull_how(12, 1), true, random_hull_with_faces(20, 12, 1)},
-      {"random-42.off", random_hull_how(23, 4), true, random_hull_with_faces(42, 23, 4)},
-      {"random-80.off", random_hull_how(42, 1), true, random_hull_with_faces(80, 42, 1)},
-      {"random-160.off", random_hull_how(82, 1), true, random_hull_with_faces(160, 82, 1)},
-      {"random-400.off", random_hull_how(202, 1), true, random_hull_with_faces(400, 202, 1)},
+      {"random-20.off", random_hull_how(12, 1), true, testkit::random_convex_polyhedron(1, 12)},
+      {"random-42.off", random_hull_how(23, 4), true, testkit::random_convex_polyhedron(4, 23)},
+      {"random-80.off", random_hull_how(42, 1), true, testkit::random_convex_polyhedron(1, 42)},
+      {"random-160.off", random_hull_how(82, 1), true, testkit::random_convex_polyhedron(1, 82)},
+      {"random-400.off", random_hull_how(202, 1), true, testkit::random_convex_polyhedron(1, 202)},
   };
 }
 
