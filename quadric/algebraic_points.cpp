@@ -1,0 +1,421 @@
+// Resultant elimination (CGAL Polynomial), root isolation and signs at algebraic reals
+// (CGAL Algebraic_kernel_d_1 over GMP with MPFI): the only translation unit with these headers.
+#include "quadric/algebraic_points.h"
+
+#include <CGAL/Algebraic_kernel_d_1.h>
+#include <CGAL/Gmpq.h>
+#include <CGAL/Gmpz.h>
+#include <CGAL/Polynomial.h>
+#include <CGAL/Polynomial_traits_d.h>
+
+#include <algorithm>
+#include <iterator>
+#include <utility>
+
+namespace regrasp {
+namespace {
+
+using Z = CGAL::Gmpz;
+using Q = CGAL::Gmpq;
+using Poly1 = CGAL::Polynomial<Z>;      // in x
+using Poly2 = CGAL::Polynomial<Poly1>;  // in x, y (outermost y)
+using Poly3 = CGAL::Polynomial<Poly2>;  // in x, y, z (outermost z)
+using AK = CGAL::Algebraic_kernel_d_1<Z>;
+using Real = AK::Algebraic_real_1;
+
+Q to_gmpq(const Rational& q) { return Q(q.get_mpq_t()); }
+Rational to_rational(const Q& q) { return Rational(q.mpq()); }
+
+Z to_gmpz(const Integer& n) { return Z(n.get_mpz_t()); }
+Rational to_integer(const Z& n) { return Rational(mpz_class(n.mpz())); }
+
+// The least common multiple of the denominators: a positive scale that makes every value an integer.
+template <class Range>
+Integer common_denominator(const Range& values) {
+  Integer lcm = 1;
+  for (const Rational& a : values) mpz_lcm(lcm.get_mpz_t(), lcm.get_mpz_t(), a.get_den_mpz_t());
+  return lcm;
+}
+
+// The coefficients of q in one list: A (row-major), b, c.
+std::vector<Rational> coefficients(const Quadric& q) {
+  std::vector<Rational> v;
+  for (const auto& row : q.A)
+    for (const Rational& a : row) v.push_back(a);
+  v.insert(v.end(), {q.b.x, q.b.y, q.b.z, q.c});
+  return v;
+}
+
+// ---- Quadrics as integer polynomials in generic coordinates -------------------------------------------
+
+// x = M x' with M = [[1,p,q],[0,1,r],[0,0,1]]: unimodular, so x' = M⁻¹x, and x' (the coordinate whose
+// roots are isolated) is the generic linear form x − p y + (pr − q) z of the original coordinates.
+struct Shear {
+  int p, q, r;
+  Mat3q matrix() const { return {{{1, p, q}, {0, 1, r}, {0, 0, 1}}}; }
+};
+// A fixed sequence keeps results deterministic; the next shear is tried when a projection is degenerate.
+constexpr Shear kShears[] = {{3, -5, 2}, {-7, 4, 11}, {5, 13, -6}, {-11, -9, 7}, {17, 19, -23}, {29, -31, 37}};
+
+Quadric transformed(const Quadric& q, const Mat3q& M) {
+  Quadric r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k)
+        for (int l = 0; l < 3; ++l) r.A[i][j] += M[k][i] * q.A[k][l] * M[l][j];
+  r.b = {M[0][0] * q.b.x + M[1][0] * q.b.y + M[2][0] * q.b.z, M[0][1] * q.b.x + M[1][1] * q.b.y + M[2][1] * q.b.z,
+         M[0][2] * q.b.x + M[1][2] * q.b.y + M[2][2] * q.b.z};
+  r.c = q.c;
+  return r;
+}
+
+bool is_constant(const Quadric& q) { return q.is_affine() && sgn(q.b.x) == 0 && sgn(q.b.y) == 0 && sgn(q.b.z) == 0; }
+
+// The z-degree equals the total degree: the leading coefficient in z is a non-zero constant, so the
+// resultant in z keeps every solution and adds none at infinity.
+bool monic_in_z(const Quadric& q) { return q.is_affine() ? sgn(q.b.z) != 0 : sgn(q.A[2][2]) != 0; }
+
+Poly3 to_poly3(const Quadric& q) {
+  const Integer scale = common_denominator(coefficients(q));
+  auto coef = [&](const Rational& a) {
+    const Rational s = a * scale;
+    return Poly3(Poly2(Poly1(to_gmpz(s.get_num()))));
+  };
+  const Poly3 v[3] = {Poly3(Poly2(Poly1(Z(0), Z(1)))), Poly3(Poly2(Poly1(0), Poly1(1))), Poly3(Poly2(0), Poly2(1))};
+  const Rational b[3] = {q.b.x, q.b.y, q.b.z};
+  Poly3 f = coef(q.c);
+  for (int i = 0; i < 3; ++i) {
+    f += coef(b[i]) * v[i];
+    f += coef(q.A[i][i]) * v[i] * v[i];
+    for (int j = i + 1; j < 3; ++j) f += coef(2 * q.A[i][j]) * v[i] * v[j];
+  }
+  return f;
+}
+
+// The y-leading coefficient of a bivariate polynomial is a non-zero constant.
+bool monic_in_y(const Poly2& f) {
+  return CGAL::Polynomial_traits_d<Poly2>::Total_degree()(f) == f.degree() && f[f.degree()].degree() == 0;
+}
+
+// ---- Arithmetic modulo the square-free polynomial m of the roots ---------------------------------------
+
+// Every polynomial used at a root α of m is replaced by a pseudo-remainder mod m. A family whose ratios
+// matter (numerators and their denominator) is reduced jointly: all members are multiplied by one
+// lc(m)^E, E even, and divided by one positive integer, so ratios and signs at α are unchanged.
+class Modulus {
+ public:
+  explicit Modulus(Poly1 m) : m_(std::move(m)) {}
+  const Poly1& polynomial() const { return m_; }
+
+  void reduce_jointly(std::vector<Poly1*> family) const {
+    std::vector<int> e(family.size(), 0);
+    int E = 0;
+    for (std::size_t i = 0; i < family.size(); ++i) {
+      Poly1 q, r;
+      Z d;
+      Poly1::pseudo_division(*family[i], m_, q, r, d);  // d·f = q·m + r, d = lc(m)^e
+      e[i] = family[i]->degree() >= m_.degree() ? family[i]->degree() - m_.degree() + 1 : 0;
+      *family[i] = r;
+      E = std::max(E, e[i]);
+    }
+    E += E % 2;
+    Z g(0);
+    for (std::size_t i = 0; i < family.size(); ++i) {
+      if (E > e[i]) *family[i] *= CGAL::ipower(m_.lcoeff(), E - e[i]);
+      if (!CGAL::is_zero(*family[i])) g = CGAL::gcd(g, family[i]->content());
+    }
+    if (g > 1)
+      for (Poly1* p : family) *p /= g;
+  }
+
+  // sign(f(α)) for a root α of m.
+  CGAL::Sign sign_at(const Poly1& f, const Real& alpha) const {
+    Poly1 q, r;
+    Z d;
+    Poly1::pseudo_division(f, m_, q, r, d);  // sign(r(α)) = sign(d)·sign(f(α))
+    if (!CGAL::is_zero(r)) r /= r.content();
+    return CGAL::sign(d) * AK().sign_at_1_object()(r, alpha);
+  }
+
+  bool is_zero_at(const Poly1& f, const Real& alpha) const { return sign_at(f, alpha) == CGAL::ZERO; }
+
+ private:
+  Poly1 m_;
+};
+
+// ---- Intervals over the rationals, for rigorous approximation of N(α)/D(α) -----------------------------
+
+RationalInterval operator*(const RationalInterval& a, const RationalInterval& b) {
+  const Rational p[4] = {a.lower * b.lower, a.lower * b.upper, a.upper * b.lower, a.upper * b.upper};
+  return {*std::min_element(p, p + 4), *std::max_element(p, p + 4)};
+}
+
+RationalInterval evaluate(const Poly1& f, const RationalInterval& t) {
+  const Rational top = to_integer(f[f.degree()]);
+  RationalInterval r{top, top};
+  for (int k = f.degree() - 1; k >= 0; --k) {
+    r = r * t;
+    const Rational c = to_integer(f[k]);
+    r = {r.lower + c, r.upper + c};
+  }
+  return r;
+}
+
+std::string decimal_text(const Rational& q, int digits) {
+  // Round |q|·10^digits to the nearest integer, then place the point.
+  Integer scale;
+  mpz_ui_pow_ui(scale.get_mpz_t(), 10, static_cast<unsigned long>(digits));
+  const Rational scaled = abs(q) * scale + Rational(1, 2);
+  const Integer n = scaled.get_num() / scaled.get_den();
+  std::string s = n.get_str();
+  if (static_cast<int>(s.size()) <= digits) s.insert(0, static_cast<std::size_t>(digits) + 1 - s.size(), '0');
+  s.insert(s.size() - static_cast<std::size_t>(digits), ".");
+  return (sgn(q) < 0 && n != 0 ? "-" : "") + s;
+}
+
+}  // namespace
+
+// ---- The point -----------------------------------------------------------------------------------------
+
+struct AlgebraicPoint::Rep {
+  Real alpha;
+  std::shared_ptr<const Modulus> modulus;  // m, with m(α) = 0, shared by the points of one solve
+  std::array<Poly1, 3> numerator;          // coordinate i = numerator[i](α) / denominator(α)
+  Poly1 denominator;                       // D(α) ≠ 0
+};
+
+AlgebraicPoint::AlgebraicPoint(std::shared_ptr<const Rep> rep) : rep_(std::move(rep)) {}
+
+int AlgebraicPoint::sign(const Quadric& q) const {
+  // q(N/D)·D²·L = Σ A_ij N_i N_j + D Σ b_i N_i + c D² (times the positive scale L making them integers).
+  const Integer L = common_denominator(coefficients(q));
+  auto integer = [&](const Rational& a) {
+    const Rational s = a * L;
+    return Poly1(to_gmpz(s.get_num()));
+  };
+  const auto& N = rep_->numerator;
+  const Poly1& D = rep_->denominator;
+  const Rational b[3] = {q.b.x, q.b.y, q.b.z};
+  Poly1 g = integer(q.c) * D * D;
+  for (int i = 0; i < 3; ++i) {
+    Poly1 row = integer(b[i]) * D;
+    for (int j = 0; j < 3; ++j) row += integer(q.A[i][j]) * N[j];
+    g += row * N[i];
+  }
+  return static_cast<int>(rep_->modulus->sign_at(g, rep_->alpha));
+}
+
+std::array<RationalInterval, 3> AlgebraicPoint::enclosure(int digits) const {
+  Integer scale;
+  mpz_ui_pow_ui(scale.get_mpz_t(), 10, static_cast<unsigned long>(digits));
+  const Rational width(Integer(1), scale);
+  for (int bits = 4 * digits + 32;; bits *= 2) {
+    const auto [lo, hi] = AK().approximate_absolute_1_object()(rep_->alpha, bits);
+    const RationalInterval t{to_rational(lo), to_rational(hi)};
+    const RationalInterval d = evaluate(rep_->denominator, t);
+    if (sgn(d.lower) * sgn(d.upper) <= 0) continue;  // D(α) ≠ 0: a finer α separates D from 0
+    const RationalInterval inverse{1 / d.upper, 1 / d.lower};
+    std::array<RationalInterval, 3> box;
+    bool fine = true;
+    for (int i = 0; i < 3; ++i) {
+      box[i] = evaluate(rep_->numerator[i], t) * inverse;
+      fine = fine && box[i].upper - box[i].lower <= width;
+    }
+    if (fine) return box;
+  }
+}
+
+std::array<std::string, 3> AlgebraicPoint::decimals(int digits) const {
+  // The midpoint of an enclosure ten times finer, rounded: off by < 10^-digits / 2 + 10^-(digits+1) / 2.
+  const auto box = enclosure(digits + 1);
+  std::array<std::string, 3> text;
+  for (int i = 0; i < 3; ++i) text[i] = decimal_text((box[i].lower + box[i].upper) / 2, digits);
+  return text;
+}
+
+int AlgebraicPoint::degree() const { return rep_->alpha.polynomial().degree(); }
+
+// ---- Solving -------------------------------------------------------------------------------------------
+
+namespace {
+
+AlgebraicPoint make_point(const Real& alpha, const std::shared_ptr<const Modulus>& m, std::array<Poly1, 3> N,
+                          Poly1 D) {
+  auto rep = std::make_shared<AlgebraicPoint::Rep>();
+  m->reduce_jointly({&N[0], &N[1], &N[2], &D});
+  *rep = {alpha, m, std::move(N), std::move(D)};
+  return AlgebraicPoint(std::move(rep));
+}
+
+std::vector<Real> real_roots(const Poly1& square_free) {
+  std::vector<std::pair<Real, unsigned>> roots;
+  AK().solve_1_object()(square_free, std::back_inserter(roots));
+  std::vector<Real> r;
+  for (auto& [root, multiplicity] : roots) r.push_back(root);
+  return r;
+}
+
+// The one root −b/a of c_k w^k + … + c_0 at α, when that polynomial (its principal coefficient c_k(α) ≠ 0)
+// is c_k (w − w0)^k: for k = 1 always, for k ≥ 2 iff c_j (k c_k)^{k−j} = C(k,j) c_k c_{k−1}^{k−j} for all j.
+// Returns false when it has several distinct roots (a degenerate projection).
+bool unique_root(const std::vector<Poly1>& c, const Modulus& m, const Real& alpha, Poly1& a, Poly1& b) {
+  const int k = static_cast<int>(c.size()) - 1;
+  a = Poly1(Z(k)) * c[k];
+  b = c[k - 1];
+  for (int j = 0; j <= k - 2; ++j) {
+    Z choose(1);
+    for (int i = 0; i < j; ++i) choose = choose * Z(k - i) / Z(i + 1);  // C(k, j)
+    const Poly1 lhs = c[j] * CGAL::ipower(a, k - j);
+    const Poly1 rhs = Poly1(choose) * c[k] * CGAL::ipower(b, k - j);
+    if (!m.is_zero_at(lhs - rhs, alpha)) return false;
+  }
+  return true;
+}
+
+// The degree of gcd(f(α, ·), g(α, ·)) is the first k with a principal subresultant non-zero at α (the
+// leading coefficients being constants); its coefficients are those of the k-th subresultant.
+template <class Poly, class Specialise>
+std::vector<Poly1> gcd_at(const std::vector<Poly>& sres, const Modulus& m, const Real& alpha, Specialise spec) {
+  for (std::size_t k = 1; k < sres.size(); ++k) {
+    if (sres[k].degree() < static_cast<int>(k)) continue;  // principal coefficient ≡ 0
+    const Poly1 lead = spec(sres[k][k]);
+    if (m.is_zero_at(lead, alpha)) continue;
+    std::vector<Poly1> c;
+    for (std::size_t j = 0; j <= k; ++j) c.push_back(spec(sres[k][j]));
+    return c;
+  }
+  return {};
+}
+
+template <class Poly>
+std::vector<Poly> subresultants(const Poly& f, const Poly& g) {
+  std::vector<Poly> s;
+  typename CGAL::Polynomial_traits_d<Poly>::Polynomial_subresultants()(f, g, std::back_inserter(s));
+  if (s.size() <= static_cast<std::size_t>(std::min(f.degree(), g.degree())))
+    s.push_back(f.degree() <= g.degree() ? f : g);  // the last subresultant is the lower-degree input
+  return s;
+}
+
+// t(x, −b/a)·a^d, d ≥ deg_y t.
+Poly1 substitute_y(const Poly2& t, const Poly1& a, const Poly1& b, int d) {
+  Poly1 r(0);
+  for (int k = 0; k <= t.degree(); ++k) r += t[k] * CGAL::ipower(-b, k) * CGAL::ipower(a, d - k);
+  return r;
+}
+
+enum class Attempt { solved, degenerate_projection };
+
+// One elimination in the coordinates of `shear`. Fills `out` and returns solved, or gives up on this
+// projection (a spurious or true second solution over one point of a projection) so the caller tries the
+// next shear. Sets `all_resultants_vanish` when every Res_y vanishes identically.
+Attempt solve_in(const Shear& shear, const std::array<Quadric, 3>& q, std::vector<AlgebraicPoint>& out,
+                 bool& all_resultants_vanish) {
+  const Mat3q M = shear.matrix();
+  std::array<Poly3, 3> F;
+  for (int i = 0; i < 3; ++i) {
+    const Quadric t = transformed(q[i], M);
+    if (!monic_in_z(t)) return Attempt::degenerate_projection;
+    F[i] = to_poly3(t);
+  }
+  using PT3 = CGAL::Polynomial_traits_d<Poly3>;
+  using PT2 = CGAL::Polynomial_traits_d<Poly2>;
+  using PT1 = CGAL::Polynomial_traits_d<Poly1>;
+  const std::array<std::pair<int, int>, 3> pairs = {{{0, 1}, {0, 2}, {1, 2}}};
+  std::array<Poly2, 3> R;  // R[k] = Res_z(F_i, F_j), (i, j) = pairs[k]
+  for (int k = 0; k < 3; ++k) {
+    R[k] = PT3::Resultant()(F[pairs[k].first], F[pairs[k].second]);
+    // Leading coefficients in z are constants, so Res_z ≡ 0 iff F_i, F_j share a surface component.
+    if (CGAL::is_zero(R[k])) throw PositiveDimensional("intersect: two of the surfaces share a component");
+    if (R[k].degree() == 0 && R[k][0].degree() == 0) return Attempt::solved;  // constant ≠ 0: no solution
+    if (!monic_in_y(R[k])) return Attempt::degenerate_projection;
+  }
+  // Each Res_y(R_a, R_b) vanishes at the x' of every solution; their gcd drops the spurious roots
+  // (two points over one (x', y') with different z'), leaving degree ≤ 8 for three quadrics.
+  Poly1 P(0);
+  int y_pair = -1;  // the pair (R_a, R_b) = (R[pairs[y_pair].first], R[pairs[y_pair].second]) used for y
+  for (int k = 0; k < 3; ++k) {
+    const Poly1 r = PT2::Resultant()(R[pairs[k].first], R[pairs[k].second]);
+    if (CGAL::is_zero(r)) continue;
+    if (y_pair < 0) y_pair = k;
+    P = CGAL::is_zero(P) ? r : PT1::Gcd_up_to_constant_factor()(P, r);
+  }
+  if (y_pair < 0) {
+    all_resultants_vanish = true;
+    return Attempt::degenerate_projection;
+  }
+  out.clear();
+  if (P.degree() == 0) return Attempt::solved;
+  const auto modulus = std::make_shared<const Modulus>(PT1::Make_square_free()(P));
+  const Modulus& m = *modulus;
+  const int ra = pairs[y_pair].first;
+  const auto sres_y = subresultants(R[ra], R[pairs[y_pair].second]);
+  const auto sres_z = subresultants(F[pairs[ra].first], F[pairs[ra].second]);  // z from the pair behind R_a
+  const int third = 3 - pairs[ra].first - pairs[ra].second;
+
+  for (const Real& alpha : real_roots(m.polynomial())) {
+    // y: the common root of R_a(α, ·), R_b(α, ·); z: that of F_i(α, y, ·), F_j(α, y, ·).
+    const auto cy = gcd_at(sres_y, m, alpha, [](const Poly1& p) { return p; });
+    Poly1 ay, by, az, bz;
+    if (cy.empty() || !unique_root(cy, m, alpha, ay, by)) return Attempt::degenerate_projection;
+    m.reduce_jointly({&ay, &by});
+    int d = 0;
+    for (const Poly3& s : sres_z)
+      for (int j = 0; j <= s.degree(); ++j) d = std::max(d, s[j].degree());
+    const auto cz = gcd_at(sres_z, m, alpha, [&](const Poly2& t) { return substitute_y(t, ay, by, d); });
+    if (cz.empty() || !unique_root(cz, m, alpha, az, bz)) return Attempt::degenerate_projection;
+    // New coordinates (α, −by/ay, −bz/az) over D = ay·az, then x = M x'.
+    const Poly1 x(Z(0), Z(1));
+    const Poly1 Xn[3] = {x * ay * az, -by * az, -bz * ay};
+    std::array<Poly1, 3> N;
+    for (int i = 0; i < 3; ++i) {
+      N[i] = Poly1(0);
+      for (int j = 0; j < 3; ++j) N[i] += Poly1(to_gmpz(M[i][j].get_num())) * Xn[j];
+    }
+    AlgebraicPoint point = make_point(alpha, modulus, N, ay * az);
+    // F_i = F_j = 0 by construction; α may be a spurious root of the gcd, where the third fails.
+    if (point.sign(q[third]) == 0) out.push_back(std::move(point));
+  }
+  return Attempt::solved;
+}
+
+}  // namespace
+
+std::vector<AlgebraicPoint> intersect(const Quadric& q1, const Quadric& q2, const Quadric& q3) {
+  const std::array<Quadric, 3> q = {q1, q2, q3};
+  for (const Quadric& s : q)
+    if (is_constant(s)) {
+      if (sgn(s.c) != 0) return {};
+      throw PositiveDimensional("intersect: a surface is the zero polynomial");
+    }
+  bool all_resultants_vanish = false;
+  for (const Shear& shear : kShears) {
+    std::vector<AlgebraicPoint> out;
+    if (solve_in(shear, q, out, all_resultants_vanish) == Attempt::solved) return out;
+  }
+  // Every projection failed: in each coordinate system tried the solutions project onto curves.
+  throw PositiveDimensional(all_resultants_vanish ? "intersect: the three surfaces share a curve"
+                                                  : "intersect: no generic projection found");
+}
+
+std::vector<AlgebraicPoint> intersect(const Quadric& q, const Vec3q& p, const Vec3q& d) {
+  const auto c = restrict_to_line(q, p, d);
+  if (sgn(c[0]) == 0 && sgn(c[1]) == 0 && sgn(c[2]) == 0)
+    throw PositiveDimensional("intersect: the line lies on the surface");
+  if (sgn(c[1]) == 0 && sgn(c[2]) == 0) return {};
+  auto integer = [](const Rational& a, const Integer& L) { const Rational s = a * L; return Z(s.get_num_mpz_t()); };
+  const Integer Lg = common_denominator(c);
+  const Poly1 g(integer(c[0], Lg), integer(c[1], Lg), integer(c[2], Lg));
+  const Integer L = common_denominator(std::vector<Rational>{p.x, p.y, p.z, d.x, d.y, d.z});
+  const std::array<Poly1, 3> N = {Poly1(integer(p.x, L), integer(d.x, L)), Poly1(integer(p.y, L), integer(d.y, L)),
+                                  Poly1(integer(p.z, L), integer(d.z, L))};
+  const auto modulus = std::make_shared<const Modulus>(CGAL::Polynomial_traits_d<Poly1>::Make_square_free()(g));
+  std::vector<AlgebraicPoint> out;
+  for (const Real& alpha : real_roots(modulus->polynomial())) out.push_back(make_point(alpha, modulus, N, Poly1(to_gmpz(L))));
+  return out;
+}
+
+std::vector<AlgebraicPoint> critical_points(const Vec3q& c, const Quadric& q1, const Quadric& q2) {
+  return intersect(q1, q2, critical_quadric(c, q1, q2));
+}
+
+}  // namespace regrasp

@@ -1,0 +1,65 @@
+// Exact algebraic points where rational surfaces meet (SPEC §5): three quadrics, a quadric and a rational
+// line, and the critical points of a linear function on the curve of two quadrics.
+#pragma once
+//
+// A point is held as (α, X(α)/D(α), Y(α)/D(α), Z(α)/D(α)): α a real root, isolated exactly, of a square-free
+// integer polynomial of degree ≤ 8, and X, Y, Z, D rational polynomials with D(α) ≠ 0. The sign of a rational
+// quadric at the point is the sign of one univariate polynomial at α, decided by CGAL's
+// Algebraic_kernel_d_1. The CGAL types stay in algebraic_points.cpp. Method: papers/exact-method.md §3.
+
+#include "core/rational.h"
+#include "core/vec3.h"
+#include "quadric/quadric.h"
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace regrasp {
+
+struct RationalInterval {
+  Rational lower, upper;
+};
+
+class AlgebraicPoint {
+ public:
+  // sign(q(point)) ∈ {-1, 0, +1}, exact.
+  int sign(const Quadric& q) const;
+  // Enclosures of the coordinates, each of width ≤ 10^-digits.
+  std::array<RationalInterval, 3> enclosure(int digits) const;
+  // The coordinates as decimal text with `digits` decimals, each within 10^-digits of the true value.
+  std::array<std::string, 3> decimals(int digits = 30) const;
+  // The exact coordinates when the point is rational.
+  std::optional<Vec3q> rational() const;
+  // Degree of the square-free polynomial whose root α parametrises the point.
+  int degree() const;
+
+  struct Rep;
+  explicit AlgebraicPoint(std::shared_ptr<const Rep> rep);
+
+ private:
+  std::shared_ptr<const Rep> rep_;
+};
+
+// The system has infinitely many complex solutions (surfaces sharing a curve or a surface component): the
+// caller must treat that stratum as a curve (papers/exact-method.md §4), not ask for its points.
+struct PositiveDimensional : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Every real point of {q1 = q2 = q3 = 0}, distinct, in no particular order. At most 8 for quadrics.
+// Throws PositiveDimensional when the complex solution set is not finite.
+std::vector<AlgebraicPoint> intersect(const Quadric& q1, const Quadric& q2, const Quadric& q3);
+
+// Every real point of {q = 0} on the line p + t d (d ≠ 0). At most 2. Throws PositiveDimensional when
+// the line lies on the surface.
+std::vector<AlgebraicPoint> intersect(const Quadric& q, const Vec3q& p, const Vec3q& d);
+
+// Points of {q1 = q2 = 0} where det(c, ∇q1, ∇q2) = 0: the critical points of c·x on that curve, and its
+// singular and tangency points. At most 8. Throws PositiveDimensional as intersect does.
+std::vector<AlgebraicPoint> critical_points(const Vec3q& c, const Quadric& q1, const Quadric& q2);
+
+}  // namespace regrasp
