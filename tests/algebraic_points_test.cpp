@@ -121,7 +121,8 @@ TEST(IntersectLine, ConeMeetsLinesInKnownRationalAndIrrationalPoints) {
       ++positive;
       EXPECT_EQ(p.decimals(30)[0], "0.707106781186547524400844362105");
       // The 20-digit truncation of √2/2 is below it, the next 20-digit rational above.
-      const Rational below = Rational(Integer("70710678118654752440"), Integer("100000000000000000000"));
+      Rational below(Integer("70710678118654752440"), Integer("100000000000000000000"));
+      below.canonicalize();
       const Rational above = below + Rational(1, Integer("100000000000000000000"));
       EXPECT_EQ(p.sign(affine(ex, {below, 0, 0})), 1);
       EXPECT_EQ(p.sign(affine(ex, {above, 0, 0})), -1);
