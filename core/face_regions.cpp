@@ -47,19 +47,14 @@ Rational scaled_height(const FacePolygon& f, const Vec3q& x) { return dot(f.norm
 
 PlaneRegion plane_region(const FacePolygon& f, const Vec3q& x) {
   const std::size_t k = f.corners.size();
-  std::vector<Rational> a(k);
-  bool interior = true;
-  for (std::size_t i = 0; i < k; ++i) {
-    a[i] = dot(f.inward[i], x) - f.inward_offset[i];
-    interior = interior && sgn(a[i]) > 0;
-  }
-  if (interior) return {PlaneRegion::Kind::interior, 0};
   // Corner i's wedge (the normal cone at v_i), tested once its first side (x - v_i)·e_i <= 0 is known.
   auto in_wedge = [&](std::size_t i) { return dot(f.edges[(i + k - 1) % k], x) >= f.back_offset[i]; };
   // A point of a wedge other than its corner lies beyond one of the corner's two edges (the wedge
   // and the polygon's tangent cone there are polar), so looking beyond each edge finds it.
+  bool interior = true;
   for (std::size_t i = 0; i < k; ++i) {
-    if (sgn(a[i]) > 0) continue;
+    if (dot(f.inward[i], x) > f.inward_offset[i]) continue;  // a_i > 0
+    interior = false;
     const Rational t = dot(f.edges[i], x) - f.along_offset[i];  // (x - v_i)·e_i
     if (sgn(t) <= 0) {
       if (in_wedge(i)) return {PlaneRegion::Kind::vertex, i};
@@ -70,6 +65,7 @@ PlaneRegion plane_region(const FacePolygon& f, const Vec3q& x) {
       if (dot(f.edges[next], x) <= f.along_offset[next] && in_wedge(next)) return {PlaneRegion::Kind::vertex, next};
     }
   }
+  if (interior) return {PlaneRegion::Kind::interior, 0};
   // Unreachable for a convex polygon: the nearest point of F is a corner or inside an edge.
   throw std::logic_error("plane_region: no Voronoi region holds the point (face not convex?)");
 }

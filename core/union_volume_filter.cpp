@@ -50,8 +50,24 @@ UnionVolumeFilter::UnionVolumeFilter(const FacePolygon& f, const Rational& mu) {
   for (std::size_t i = 0; i < k; ++i)
     corners_.push_back({form(f.inward[i], corners[i]), form(f.edges[i], corners[i]),
                         form(f.edges[(i + k - 1) % k], corners[i])});
+  // The disk's centre: the corners' mean rounded, kept in [-V, V]^3 so Lemma 1 covers its forms.
+  Vec3d centre{};
+  for (const Vec3d& v : corners) centre = centre + v;
+  auto clamp = [this](double c) { return std::clamp(c, -vertex_bound_, vertex_bound_); };
+  centre = {clamp(centre.x / k), clamp(centre.y / k), clamp(centre.z / k)};
+  disk_u_ = form(f.edges[0], centre);
+  disk_w_ = form(f.inward[0], centre);
+  // R: the largest computed distance, plus the forms' error at the corners (Lemma 1 with X <= V,
+  // in two coordinates) and the corners' own rounding, inflated past the rounding of this sum.
+  double largest = 0;
+  for (const Vec3d& v : corners) {
+    const double du = disk_u_(v), dw = disk_w_(v);
+    largest = std::max(largest, std::sqrt(du * du + dw * dw));  // basic operations: any rounding mode
+  }
+  disk_radius_ = (largest + 0x1p-45 * vertex_bound_) * (1 + 0x1p-48);
   sum_bound_ = 48 * kUnit * (1 + mu_);
   cone_bound_ = (320 + 192 * mu_ * mu_) * kUnit;
+  disk_bound_ = (384 + 384 * mu_ + 192 * mu_ * mu_) * kUnit;
   enabled_ = ok;
 }
 
@@ -64,6 +80,9 @@ FilterVerdict UnionVolumeFilter::operator()(const Vec3d& x) const {
   const double eps = kFormBound * scale;
   const double sum_eps = sum_bound_ * scale;
   const double r = mu_ * std::fabs(height_(x));  // radius of the disk the cone cuts from the plane
+  // Bounding cone: x in U needs |pi(x) - centre| <= R + r. Rejects most of the paper's region.
+  const double du = disk_u_(x), dw = disk_w_(x), reach = disk_radius_ + r;
+  if (du * du + dw * dw - reach * reach > disk_bound_ * scale * scale) return FilterVerdict::outside;
   // x in U iff every edge clause a_i + r >= 0 holds and, for every corner i, pi(x) is outside the
   // corner's wedge (along > 0 or back < 0) or within r of the corner. Each atom is certified or
   // uncertain; a clause is decided when one atom certifies it or all certify against it.

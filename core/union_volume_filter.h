@@ -4,7 +4,8 @@
 // Semi-static: every quantity is an affine form of x with double coefficients, and its error is
 // bounded by a constant times (max|x_k| + max|v_k|), constants proved in papers/union-volume.md for
 // any IEEE rounding mode. `uncertain` (near the boundary, or outside the proved range) sends the
-// caller to the exact test. No allocation; one pass over the corners.
+// caller to the exact test. No allocation: a bounding-cone reject (U lies in the cone of radius
+// R + mu|h| about a disk holding F), then one pass over the corners.
 #pragma once
 
 #include "core/face_regions.h"
@@ -32,11 +33,14 @@ class UnionVolumeFilter {
     Form inward, along, back;
   };
   Form height_;                  // h(x)
+  Form disk_u_, disk_w_;         // orthonormal plane coordinates of pi(x) about the disk's centre
+  double disk_radius_ = 0;       // R >= |v_k - centre| for every corner: F in Disk(centre, R)
   std::vector<Corner> corners_;
   double mu_ = 0;
   double vertex_bound_ = 0;      // V >= max |v_k| over the corners
   double sum_bound_ = 0;         // error of a_i + mu|h| per unit of (X + V)
   double cone_bound_ = 0;        // error of mu^2 h^2 - |pi(x) - v_i|^2 per unit of (X + V)^2
+  double disk_bound_ = 0;        // error of |pi(x) - centre|^2 - (R + mu|h|)^2 per unit of (X + V)^2
   bool enabled_ = false;         // false: data outside the proved range, every verdict uncertain
 };
 
