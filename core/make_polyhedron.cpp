@@ -1,5 +1,6 @@
 #include "core/make_polyhedron.h"
 
+#include "core/face_crossing.h"
 #include "core/face_geometry.h"
 #include "core/input_error.h"
 #include "core/merge_coplanar_facets.h"
@@ -198,6 +199,9 @@ Polyhedron make_polyhedron(std::vector<Vec3q> vertices, const Facets& facets, co
   check_closed_surface(faces, complain);
   check_manifold_vertices(faces, vertices.size(), complain);
   check_single_shell(faces, complain);
+  if (auto crossing = first_face_crossing(vertices, faces))
+    complain.about_face(crossing->second, "intersects face " + std::to_string(crossing->first) +
+                                              " away from their common vertices and edges (the surface meets itself)");
   if (sgn(six_volume(vertices, faces)) <= 0)
     complain.about_object("faces are oriented inward (signed volume <= 0; faces must be counter-clockwise "
                           "seen from outside)");

@@ -1,5 +1,7 @@
 // make_polyhedron on valid objects: exact primitive internal normals known by hand, and merging of
 // coplanar facets (triangulated cubes merge back to the cube; a non-convex union does not merge).
+#include "core/face_crossing.h"
+#include "core/face_geometry.h"
 #include "core/input_error.h"
 #include "core/make_polyhedron.h"
 
@@ -231,6 +233,62 @@ TEST(MakePolyhedron, ErrorsNameSourceAndFace) {
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()), "bad.off: face 3: zero signed area (the polygon overlaps itself)");
+  }
+}
+
+// Two triangles given by points: whether faces_cross finds them meeting improperly.
+// Points equal in both triangles get one vertex id (so they count as shared).
+bool triangles_cross(const std::vector<Vec3q>& a, const std::vector<Vec3q>& b) {
+  std::vector<Vec3q> vertices;
+  auto id = [&](const Vec3q& p) {
+    auto it = std::find(vertices.begin(), vertices.end(), p);
+    if (it != vertices.end()) return static_cast<std::size_t>(it - vertices.begin());
+    vertices.push_back(p);
+    return vertices.size() - 1;
+  };
+  auto face = [&](const std::vector<Vec3q>& t) {
+    Face f;
+    for (const Vec3q& p : t) f.vertices.push_back(id(p));
+    f.normal = primitive_integer_vector(-newell_normal(t));
+    return f;
+  };
+  const Face fa = face(a), fb = face(b);
+  return faces_cross(vertices, fa, fb);
+}
+
+TEST(FacesCross, KnownPairs) {
+  const std::vector<Vec3q> a = {q(0, 0, 0), q(2, 0, 0), q(0, 2, 0)};
+  const Rational h(1, 2);
+  EXPECT_TRUE(triangles_cross(a, {q(h, h, -1), q(h, h, 1), q(3, 3, 0)}));   // pierces the interior
+  EXPECT_FALSE(triangles_cross(a, {q(5, 5, -1), q(5, 5, 1), q(6, 6, 0)}));  // plane cut misses a
+  EXPECT_FALSE(triangles_cross(a, {q(h, h, 1), q(1, 1, 2), q(0, 1, 2)}));   // above a's plane
+  EXPECT_TRUE(triangles_cross(a, {q(h, h, 0), q(1, 1, 1), q(0, 1, 1)}));    // a vertex touches a
+  EXPECT_TRUE(triangles_cross(a, {q(1, 1, -1), q(1, 1, 1), q(3, 3, 0)}));   // through a's edge point (1,1,0)
+  // Sharing vertex (0,0,0): meeting only there is proper, running on into a is not.
+  EXPECT_FALSE(triangles_cross(a, {q(0, 0, 0), q(0, 0, 1), q(-1, -1, 1)}));
+  EXPECT_FALSE(triangles_cross(a, {q(0, 0, 0), q(-1, -1, 1), q(-1, -1, -1)}));
+  EXPECT_TRUE(triangles_cross(a, {q(0, 0, 0), q(1, 1, 1), q(1, 1, -1)}));
+  // Sharing the edge (0,0,0)-(2,0,0), any dihedral angle: proper.
+  EXPECT_FALSE(triangles_cross(a, {q(2, 0, 0), q(0, 0, 0), q(1, -1, 1)}));
+  EXPECT_FALSE(triangles_cross(a, {q(2, 0, 0), q(0, 0, 0), q(1, 1, 1)}));
+  // Coplanar: adjacent along an edge, sharing a vertex only, overlapping, apart.
+  EXPECT_FALSE(triangles_cross(a, {q(2, 0, 0), q(2, 2, 0), q(0, 2, 0)}));
+  EXPECT_FALSE(triangles_cross(a, {q(2, 0, 0), q(3, 0, 0), q(3, 1, 0)}));
+  EXPECT_TRUE(triangles_cross(a, {q(1, 0, 0), q(3, 0, 0), q(1, 1, 0)}));
+  EXPECT_FALSE(triangles_cross(a, {q(3, 0, 0), q(4, 0, 0), q(3, 1, 0)}));
+  EXPECT_TRUE(triangles_cross(a, {q(1, 1, 0), q(3, 1, 0), q(3, 3, 0)}));  // touches a's edge, no shared id
+}
+
+TEST(MakePolyhedron, SelfIntersectingSurfaceIsRefused) {
+  // The triangulated cube with corner (1,1,1) pushed through the bottom to (1/2, 1/2, -1): every
+  // local check passes, but the three fans at that corner pass through the bottom face.
+  std::vector<Vec3q> v = cube_vertices();
+  v[7] = q(Rational(1, 2), Rational(1, 2), -1);
+  try {
+    make_polyhedron(v, triangulate(cube_quads), "pushed");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("(the surface meets itself)"), std::string::npos) << e.what();
   }
 }
 
