@@ -8,6 +8,29 @@
 
 namespace regrasp {
 
+IntegerPoint integer_point(const Vec3q& x) {
+  IntegerPoint p;
+  mpz_lcm(p.d.get_mpz_t(), x.x.get_den_mpz_t(), x.y.get_den_mpz_t());
+  mpz_lcm(p.d.get_mpz_t(), p.d.get_mpz_t(), x.z.get_den_mpz_t());
+  p.x = x.x.get_num() * (p.d / x.x.get_den());
+  p.y = x.y.get_num() * (p.d / x.y.get_den());
+  p.z = x.z.get_num() * (p.d / x.z.get_den());
+  return p;
+}
+
+IntegerForm integer_form(const Vec3q& c, const Rational& o) {
+  Integer l = 1, g = 0;
+  for (const Rational* q : {&c.x, &c.y, &c.z, &o}) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), q->get_den_mpz_t());
+  auto scaled = [&l](const Rational& q) { return Integer(q.get_num() * (l / q.get_den())); };
+  IntegerForm f{scaled(c.x), scaled(c.y), scaled(c.z), scaled(o), 0};
+  for (const Integer* z : {&f.cx, &f.cy, &f.cz, &f.offset}) mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), z->get_mpz_t());
+  if (g > 1)
+    for (Integer* z : {&f.cx, &f.cy, &f.cz, &f.offset}) *z /= g;
+  f.scale = Rational(l, g == 0 ? Integer(1) : g);
+  f.scale.canonicalize();
+  return f;
+}
+
 FacePolygon face_polygon(const Polyhedron& polyhedron, std::size_t face) {
   if (face >= polyhedron.faces.size()) throw std::out_of_range("face_polygon: no face " + std::to_string(face));
   const Face& input = polyhedron.faces[face];
@@ -28,63 +51,46 @@ FacePolygon face_polygon(const Polyhedron& polyhedron, std::size_t face) {
     if (sgn(Rational(dot(cross(f.corners[i] - prev, next - f.corners[i]), f.normal))) >= 0)
       throw InputError(where + "corner " + std::to_string(i) + " is not strictly convex");
   }
-  f.height_offset = dot(f.normal, f.corners[0]);
+  f.height = integer_form(f.normal, dot(f.normal, f.corners[0]));
   for (std::size_t i = 0; i < k; ++i) {
     const Vec3q& v = f.corners[i];
-    const Vec3q e = f.corners[(i + 1) % k] - v;
+    const Vec3q& next = f.corners[(i + 1) % k];
+    const Vec3q e = next - v;
     const Vec3q m = cross(e, f.normal);
     f.edges.push_back(e);
     f.edge_sq.push_back(squared_length(e));
-    f.inward.push_back(m);
-    f.inward_offset.push_back(dot(m, v));
-    f.along_offset.push_back(dot(e, v));
+    f.inward.push_back(integer_form(m, dot(m, v)));
+    f.along.push_back(integer_form(e, dot(e, v)));
+    f.along_end.push_back(integer_form(e, dot(e, next)));
   }
-  for (std::size_t i = 0; i < k; ++i) f.back_offset.push_back(dot(f.edges[(i + k - 1) % k], f.corners[i]));
+  for (std::size_t i = 0; i < k; ++i) f.back.push_back(integer_form(f.edges[(i + k - 1) % k], dot(f.edges[(i + k - 1) % k], f.corners[i])));
   return f;
 }
 
-Rational scaled_height(const FacePolygon& f, const Vec3q& x) { return dot(f.normal, x) - f.height_offset; }
+Rational scaled_height(const FacePolygon& f, const Vec3q& x) { return dot(f.normal, x - f.corners[0]); }
 
-PlaneRegion plane_region(const FacePolygon& f, const Vec3q& x) {
+PlaneRegion plane_region(const FacePolygon& f, const IntegerPoint& x) {
   const std::size_t k = f.corners.size();
   // Corner i's wedge (the normal cone at v_i), tested once its first side (x - v_i)·e_i <= 0 is known.
-  auto in_wedge = [&](std::size_t i) { return dot(f.edges[(i + k - 1) % k], x) >= f.back_offset[i]; };
+  auto in_wedge = [&](std::size_t i) { return sgn(f.back[i](x)) >= 0; };
   // A point of a wedge other than its corner lies beyond one of the corner's two edges (the wedge
   // and the polygon's tangent cone there are polar), so looking beyond each edge finds it.
   bool interior = true;
   for (std::size_t i = 0; i < k; ++i) {
-    if (dot(f.inward[i], x) > f.inward_offset[i]) continue;  // a_i > 0
+    if (sgn(f.inward[i](x)) > 0) continue;  // a_i > 0
     interior = false;
-    const Rational t = dot(f.edges[i], x) - f.along_offset[i];  // (x - v_i)·e_i
-    if (sgn(t) <= 0) {
+    if (sgn(f.along[i](x)) <= 0) {
       if (in_wedge(i)) return {PlaneRegion::Kind::vertex, i};
-    } else if (t < f.edge_sq[i]) {
+    } else if (sgn(f.along_end[i](x)) < 0) {
       return {PlaneRegion::Kind::edge, i};
     } else {
       const std::size_t next = (i + 1) % k;
-      if (dot(f.edges[next], x) <= f.along_offset[next] && in_wedge(next)) return {PlaneRegion::Kind::vertex, next};
+      if (sgn(f.along[next](x)) <= 0 && in_wedge(next)) return {PlaneRegion::Kind::vertex, next};
     }
   }
   if (interior) return {PlaneRegion::Kind::interior, 0};
   // Unreachable for a convex polygon: the nearest point of F is a corner or inside an edge.
   throw std::logic_error("plane_region: no Voronoi region holds the point (face not convex?)");
-}
-
-Rational scaled_squared_distance(const FacePolygon& f, const Vec3q& x, const PlaneRegion& region) {
-  const std::size_t i = region.index;
-  switch (region.kind) {
-    case PlaneRegion::Kind::interior:
-      return 0;
-    case PlaneRegion::Kind::edge: {
-      const Rational a = dot(f.inward[i], x) - f.inward_offset[i];
-      return a * a / f.edge_sq[i];
-    }
-    case PlaneRegion::Kind::vertex: {
-      const Rational h = scaled_height(f, x);
-      return squared_length(x - f.corners[i]) * f.normal_sq - h * h;
-    }
-  }
-  throw std::logic_error("scaled_squared_distance: bad region");
 }
 
 Vec3q nearest_point(const FacePolygon& f, const Vec3q& x, const PlaneRegion& region) {
@@ -93,7 +99,7 @@ Vec3q nearest_point(const FacePolygon& f, const Vec3q& x, const PlaneRegion& reg
     case PlaneRegion::Kind::interior:
       return x - Rational(scaled_height(f, x) / f.normal_sq) * f.normal;
     case PlaneRegion::Kind::edge: {
-      const Rational t = (dot(f.edges[i], x) - f.along_offset[i]) / f.edge_sq[i];
+      const Rational t = dot(f.edges[i], x - f.corners[i]) / f.edge_sq[i];
       return f.corners[i] + t * f.edges[i];
     }
     case PlaneRegion::Kind::vertex:

@@ -10,6 +10,7 @@
 #include "core/union_volume_filter.h"
 
 #include <cstddef>
+#include <vector>
 
 namespace regrasp {
 
@@ -41,9 +42,16 @@ class UnionVolume {
  private:
   bool contains_exactly(const Vec3d& x) const;
 
+  // Integer weights turning mu^2 h'^2 - dist^2 |N|^2 into sign(w_h H^2 - w_a A^2 [- w_t T^2]) in the
+  // integer form values H, A = inward_i, T = along_i at an IntegerPoint (papers/union-volume.md §1).
+  struct CornerWeights {
+    Integer strip_h, strip_a, cone_h, cone_a, cone_t;
+  };
+
   std::size_t face_;
-  Rational mu_, mu_sq_;
+  Rational mu_;
   FacePolygon polygon_;
+  std::vector<CornerWeights> weights_;
   UnionVolumeFilter filter_;
 };
 

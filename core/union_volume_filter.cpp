@@ -28,6 +28,9 @@ UnitVector unit_vector(const Vec3q& r) {
   return {v, in_range(length)};
 }
 
+// The direction of an integer form (a positive multiple of the rational one).
+Vec3q direction(const IntegerForm& f) { return {Rational(f.cx), Rational(f.cy), Rational(f.cz)}; }
+
 }  // namespace
 
 UnionVolumeFilter::UnionVolumeFilter(const FacePolygon& f, const Rational& mu) {
@@ -48,7 +51,7 @@ UnionVolumeFilter::UnionVolumeFilter(const FacePolygon& f, const Rational& mu) {
   const std::size_t k = f.corners.size();
   height_ = form(f.normal, corners[0]);
   for (std::size_t i = 0; i < k; ++i)
-    corners_.push_back({form(f.inward[i], corners[i]), form(f.edges[i], corners[i]),
+    corners_.push_back({form(direction(f.inward[i]), corners[i]), form(f.edges[i], corners[i]),
                         form(f.edges[(i + k - 1) % k], corners[i])});
   // The disk's centre: the corners' mean rounded, kept in [-V, V]^3 so Lemma 1 covers its forms.
   Vec3d centre{};
@@ -56,7 +59,7 @@ UnionVolumeFilter::UnionVolumeFilter(const FacePolygon& f, const Rational& mu) {
   auto clamp = [this](double c) { return std::clamp(c, -vertex_bound_, vertex_bound_); };
   centre = {clamp(centre.x / k), clamp(centre.y / k), clamp(centre.z / k)};
   disk_u_ = form(f.edges[0], centre);
-  disk_w_ = form(f.inward[0], centre);
+  disk_w_ = form(direction(f.inward[0]), centre);
   // R: the largest computed distance, plus the forms' error at the corners (Lemma 1 with X <= V,
   // in two coordinates) and the corners' own rounding, inflated past the rounding of this sum.
   double largest = 0;
