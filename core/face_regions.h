@@ -1,5 +1,5 @@
 // The Voronoi regions of a convex face polygon in its plane (interior, one strip per edge, one wedge
-// per vertex) and which of them holds the projection pi(x) of a point: exact, in rational arithmetic.
+// per vertex) and which of them holds the projection pi(x) of a point: exact, in integer arithmetic.
 //
 // These regions are what the boundary of a union volume is made of: above an edge's strip lies a
 // tilted plane, above a vertex's wedge a cone sector (SPEC §3, papers/union-volume.md). All

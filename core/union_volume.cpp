@@ -25,8 +25,8 @@ UnionVolume::UnionVolume(const Polyhedron& polyhedron, std::size_t face, const R
   for (std::size_t i = 0; i < polygon_.corners.size(); ++i) {
     const Rational& ka = polygon_.inward[i].scale;
     const Rational& kt = polygon_.along[i].scale;
-    Rational kappa = mu * mu * polygon_.edge_sq[i] * ka * ka / (kh * kh);
-    Rational lambda = polygon_.normal_sq * ka * ka / (kt * kt);
+    const Rational kappa = mu * mu * polygon_.edge_sq[i] * ka * ka / (kh * kh);
+    const Rational lambda = polygon_.normal_sq * ka * ka / (kt * kt);
     const Integer &kn = kappa.get_num(), &kd = kappa.get_den(), &ln = lambda.get_num(), &ld = lambda.get_den();
     weights_.push_back({kn, kd, kn * ld, kd * ld, ln * kd});
   }

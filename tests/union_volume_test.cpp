@@ -440,4 +440,16 @@ TEST(UnionVolumeFilter, ExtremeMagnitudesAreExact) {
   EXPECT_TRUE(u.contains({1e-310, 1e-310, 1e-310}));
 }
 
+// Data beyond the proved range (coordinates near 2^450) switch the filter off: every call is exact.
+TEST(UnionVolumeFilter, OutOfRangeDataDefersEverything) {
+  const Rational big = Rational(regrasp::Integer(1) << 450);
+  const Polyhedron p = box(big, 2 * big);
+  const UnionVolume u(p, 0, q(1, 5));
+  std::mt19937_64 rng(5);
+  for (const Vec3d& x : sample_points(p, 200, rng)) {
+    EXPECT_EQ(u.filter()(x), regrasp::FilterVerdict::uncertain);
+    EXPECT_EQ(u.contains(x), exactly_in(u, x));
+  }
+}
+
 }  // namespace
