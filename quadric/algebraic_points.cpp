@@ -7,6 +7,7 @@
 #include <CGAL/Gmpz.h>
 #include <CGAL/Polynomial.h>
 #include <CGAL/Polynomial_traits_d.h>
+#include <mpfi.h>
 
 #include <algorithm>
 #include <iterator>
@@ -27,7 +28,6 @@ Q to_gmpq(const Rational& q) { return Q(q.get_mpq_t()); }
 Rational to_rational(const Q& q) { return Rational(q.mpq()); }
 
 Z to_gmpz(const Integer& n) { return Z(n.get_mpz_t()); }
-Rational to_integer(const Z& n) { return Rational(mpz_class(n.mpz())); }
 
 // The least common multiple of the denominators: a positive scale that makes every value an integer.
 template <class Range>
@@ -97,6 +97,51 @@ bool monic_in_y(const Poly2& f) {
   return CGAL::Polynomial_traits_d<Poly2>::Total_degree()(f) == f.degree() && f[f.degree()].degree() == 0;
 }
 
+// ---- Interval evaluation (MPFI): a certified filter for signs, and enclosures of coordinates -----------
+
+// An MPFI interval that frees itself.
+class Interval {
+ public:
+  explicit Interval(mpfr_prec_t bits) { mpfi_init2(v_, bits); }
+  ~Interval() { mpfi_clear(v_); }
+  Interval(const Interval&) = delete;
+  Interval& operator=(const Interval&) = delete;
+  mpfi_ptr get() { return v_; }
+  mpfi_srcptr get() const { return v_; }
+  Rational left() const { return endpoint(mpfi_get_left); }
+  Rational right() const { return endpoint(mpfi_get_right); }
+
+ private:
+  template <class Get>
+  Rational endpoint(Get get) const {
+    mpfr_t e;
+    mpfr_init2(e, mpfi_get_prec(v_));
+    get(e, v_);
+    Rational q;
+    mpfr_get_q(q.get_mpq_t(), e);
+    mpfr_clear(e);
+    return q;
+  }
+  mpfi_t v_;
+};
+
+// f(t) enclosed for every t in `t` (Horner's scheme, outward rounding).
+void evaluate(const Poly1& f, const Interval& t, Interval& out) {
+  Interval c(mpfi_get_prec(out.get()));
+  mpfi_set_z(out.get(), f[f.degree()].mpz());
+  for (int k = f.degree() - 1; k >= 0; --k) {
+    mpfi_mul(out.get(), out.get(), t.get());
+    mpfi_set_z(c.get(), f[k].mpz());
+    mpfi_add(out.get(), out.get(), c.get());
+  }
+}
+
+// α's isolating interval refined to width ≤ 2^-bits, as an MPFI interval of `bits` + 64 bits.
+void enclose_root(const Real& alpha, int bits, Interval& t) {
+  const auto [lo, hi] = AK().approximate_absolute_1_object()(alpha, bits);
+  mpfi_interv_q(t.get(), lo.mpq(), hi.mpq());
+}
+
 // ---- Arithmetic modulo the square-free polynomial m of the roots ---------------------------------------
 
 // Every polynomial used at a root α of m is replaced by a pseudo-remainder mod m. A family whose ratios
@@ -128,12 +173,21 @@ class Modulus {
       for (Poly1* p : family) *p /= g;
   }
 
-  // sign(f(α)) for a root α of m.
+  // sign(f(α)) for a root α of m: zero at once when m divides f, then an interval filter at growing
+  // precision, then the kernel's exact test (a gcd with m) for the zeros the filter cannot see.
   CGAL::Sign sign_at(const Poly1& f, const Real& alpha) const {
     Poly1 q, r;
     Z d;
     Poly1::pseudo_division(f, m_, q, r, d);  // sign(r(α)) = sign(d)·sign(f(α))
-    if (!CGAL::is_zero(r)) r /= r.content();
+    if (CGAL::is_zero(r)) return CGAL::ZERO;
+    r /= r.content();
+    for (int bits : {64, 256, 1024}) {
+      Interval t(bits + 64), v(bits + 64);
+      enclose_root(alpha, bits, t);
+      evaluate(r, t, v);
+      if (mpfi_is_strictly_pos(v.get())) return CGAL::sign(d);
+      if (mpfi_is_strictly_neg(v.get())) return -CGAL::sign(d);
+    }
     return CGAL::sign(d) * AK().sign_at_1_object()(r, alpha);
   }
 
@@ -142,24 +196,6 @@ class Modulus {
  private:
   Poly1 m_;
 };
-
-// ---- Intervals over the rationals, for rigorous approximation of N(α)/D(α) -----------------------------
-
-RationalInterval operator*(const RationalInterval& a, const RationalInterval& b) {
-  const Rational p[4] = {a.lower * b.lower, a.lower * b.upper, a.upper * b.lower, a.upper * b.upper};
-  return {*std::min_element(p, p + 4), *std::max_element(p, p + 4)};
-}
-
-RationalInterval evaluate(const Poly1& f, const RationalInterval& t) {
-  const Rational top = to_integer(f[f.degree()]);
-  RationalInterval r{top, top};
-  for (int k = f.degree() - 1; k >= 0; --k) {
-    r = r * t;
-    const Rational c = to_integer(f[k]);
-    r = {r.lower + c, r.upper + c};
-  }
-  return r;
-}
 
 std::string decimal_text(const Rational& q, int digits) {
   // Round |q|·10^digits to the nearest integer, then place the point.
@@ -186,8 +222,51 @@ struct AlgebraicPoint::Rep {
 
 AlgebraicPoint::AlgebraicPoint(std::shared_ptr<const Rep> rep) : rep_(std::move(rep)) {}
 
+namespace {
+
+// Encloses the coordinates N_i(α)/D(α) at `bits` of precision; false when D's enclosure holds 0.
+bool enclose_coordinates(const AlgebraicPoint::Rep& rep, int bits, Interval* X[3]) {
+  Interval t(bits + 64), d(bits + 64);
+  enclose_root(rep.alpha, bits, t);
+  evaluate(rep.denominator, t, d);
+  if (mpfi_has_zero(d.get())) return false;
+  for (int i = 0; i < 3; ++i) {
+    evaluate(rep.numerator[i], t, *X[i]);
+    mpfi_div(X[i]->get(), X[i]->get(), d.get());
+  }
+  return true;
+}
+
+// q over the box X.
+void evaluate(const Quadric& q, Interval* X[3], Interval& out) {
+  Interval term(mpfi_get_prec(out.get())), coef(mpfi_get_prec(out.get()));
+  const Rational b[3] = {q.b.x, q.b.y, q.b.z};
+  mpfi_set_q(out.get(), q.c.get_mpq_t());
+  for (int i = 0; i < 3; ++i) {
+    mpfi_set_q(coef.get(), b[i].get_mpq_t());
+    for (int j = 0; j < 3; ++j) {
+      mpfi_set_q(term.get(), q.A[i][j].get_mpq_t());
+      mpfi_mul(term.get(), term.get(), X[j]->get());
+      mpfi_add(coef.get(), coef.get(), term.get());
+    }
+    mpfi_mul(coef.get(), coef.get(), X[i]->get());
+    mpfi_add(out.get(), out.get(), coef.get());
+  }
+}
+
+}  // namespace
+
 int AlgebraicPoint::sign(const Quadric& q) const {
-  // q(N/D)·D²·L = Σ A_ij N_i N_j + D Σ b_i N_i + c D² (times the positive scale L making them integers).
+  // Filter: q over an enclosure of the point, which settles every sign but zero in microseconds.
+  for (int bits : {64, 192}) {
+    Interval x0(bits + 64), x1(bits + 64), x2(bits + 64), v(bits + 64);
+    Interval* X[3] = {&x0, &x1, &x2};
+    if (!enclose_coordinates(*rep_, bits, X)) continue;
+    evaluate(q, X, v);
+    if (mpfi_is_strictly_pos(v.get())) return 1;
+    if (mpfi_is_strictly_neg(v.get())) return -1;
+  }
+  // Exact: q(N/D)·D²·L = Σ A_ij N_i N_j + D Σ b_i N_i + c D² (times the positive scale L making them integers).
   const Integer L = common_denominator(coefficients(q));
   auto integer = [&](const Rational& a) {
     const Rational s = a * L;
@@ -209,16 +288,14 @@ std::array<RationalInterval, 3> AlgebraicPoint::enclosure(int digits) const {
   Integer scale;
   mpz_ui_pow_ui(scale.get_mpz_t(), 10, static_cast<unsigned long>(digits));
   const Rational width(Integer(1), scale);
-  for (int bits = 4 * digits + 32;; bits *= 2) {
-    const auto [lo, hi] = AK().approximate_absolute_1_object()(rep_->alpha, bits);
-    const RationalInterval t{to_rational(lo), to_rational(hi)};
-    const RationalInterval d = evaluate(rep_->denominator, t);
-    if (sgn(d.lower) * sgn(d.upper) <= 0) continue;  // D(α) ≠ 0: a finer α separates D from 0
-    const RationalInterval inverse{1 / d.upper, 1 / d.lower};
+  for (int bits = 4 * digits + 64;; bits *= 2) {
+    Interval x0(bits + 64), x1(bits + 64), x2(bits + 64);
+    Interval* X[3] = {&x0, &x1, &x2};
+    if (!enclose_coordinates(*rep_, bits, X)) continue;  // a finer α separates D(α) ≠ 0 from 0
     std::array<RationalInterval, 3> box;
     bool fine = true;
     for (int i = 0; i < 3; ++i) {
-      box[i] = evaluate(rep_->numerator[i], t) * inverse;
+      box[i] = {X[i]->left(), X[i]->right()};
       fine = fine && box[i].upper - box[i].lower <= width;
     }
     if (fine) return box;
@@ -363,6 +440,7 @@ Attempt solve_in(const Shear& shear, const std::array<Quadric, 3>& q, std::vecto
       for (int j = 0; j <= s.degree(); ++j) d = std::max(d, s[j].degree());
     const auto cz = gcd_at(sres_z, m, alpha, [&](const Poly2& t) { return substitute_y(t, ay, by, d); });
     if (cz.empty() || !unique_root(cz, m, alpha, az, bz)) return Attempt::degenerate_projection;
+    m.reduce_jointly({&az, &bz});
     // New coordinates (α, −by/ay, −bz/az) over D = ay·az, then x = M x'.
     const Poly1 x(Z(0), Z(1));
     const Poly1 Xn[3] = {x * ay * az, -by * az, -bz * ay};
