@@ -1,5 +1,7 @@
 #include "core/face_crossing.h"
 
+#include "core/face_geometry.h"
+
 #include <CGAL/Box_intersection_d/Box_with_info_d.h>
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/gmpxx.h>
@@ -12,8 +14,6 @@ namespace regrasp {
 namespace {
 
 using FaceBox = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
-
-bool is_zero(const Vec3q& v) { return sgn(v.x) == 0 && sgn(v.y) == 0 && sgn(v.z) == 0; }
 
 std::vector<Vec3q> points_of(const std::vector<Vec3q>& vertices, const Face& f) {
   std::vector<Vec3q> p;

@@ -1,5 +1,5 @@
-// Whether a closed polyhedral surface meets itself: two faces intersecting anywhere but in the
-// vertex or edge they share. Exact; candidate pairs come from a sweep over bounding boxes (CGAL box_intersection_d).
+// Whether a closed polyhedral surface meets itself: two faces meeting anywhere but in the vertex or
+// edge they share. Decided exactly; CGAL's box intersection on outward-rounded boxes picks the pairs.
 #pragma once
 
 #include "core/polyhedron.h"

@@ -5,8 +5,6 @@
 namespace regrasp {
 namespace {
 
-bool is_zero(const Vec3q& v) { return sgn(v.x) == 0 && sgn(v.y) == 0 && sgn(v.z) == 0; }
-
 bool all_collinear(const std::vector<Vec3q>& polygon) {
   for (std::size_t k = 2; k < polygon.size(); ++k)
     if (!is_zero(cross(polygon[1] - polygon[0], polygon[k] - polygon[0]))) return false;
@@ -18,6 +16,8 @@ std::string vertex_name(const std::vector<std::size_t>& ids, std::size_t k) {
 }
 
 }  // namespace
+
+bool is_zero(const Vec3q& v) { return sgn(v.x) == 0 && sgn(v.y) == 0 && sgn(v.z) == 0; }
 
 Vec3q newell_normal(const std::vector<Vec3q>& polygon) {
   Vec3q sum;

@@ -11,6 +11,9 @@
 
 namespace regrasp {
 
+// Whether all three components are zero.
+bool is_zero(const Vec3q& v);
+
 // Newell's vector sum_k p_k x p_{k+1}: for a planar polygon, twice its area times the unit normal
 // on the side from which the polygon is seen counter-clockwise (the right-hand normal).
 Vec3q newell_normal(const std::vector<Vec3q>& polygon);

@@ -4,12 +4,12 @@
 #include "core/face_geometry.h"
 #include "core/input_error.h"
 #include "core/merge_coplanar_facets.h"
+#include "core/point_order.h"
 
 #include <boost/pending/disjoint_sets.hpp>
 
 #include <algorithm>
 #include <map>
-#include <tuple>
 #include <utility>
 
 namespace regrasp {
@@ -59,8 +59,7 @@ void check_vertex_lists(const Facets& facets, std::size_t vertex_count, const Co
 
 // Two vertex ids at one point would hide a pinched or open surface from the edge checks.
 void check_distinct_points(const std::vector<Vec3q>& vertices, const Facets& facets, const Complaint& complain) {
-  auto less = [](const Vec3q& a, const Vec3q& b) { return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z); };
-  std::map<Vec3q, std::size_t, decltype(less)> id_at(less);
+  std::map<Vec3q, std::size_t, PointLess> id_at;
   std::vector<bool> used(vertices.size(), false);
   for (const auto& vs : facets)
     for (std::size_t v : vs) used[v] = true;

@@ -16,7 +16,8 @@ struct PolyhedronOptions {
 };
 
 // Inputs: vertices (exact), facets (indices into vertices, CCW from outside), source (file name for messages).
-// Output: faces in input-facet order (merged faces take the place of their first facet).
+// Output: faces in input-facet order (merged faces take the place of their first facet); vertices no
+// face uses are dropped, the others keep their order. Checks and merging: papers/input-validation.md.
 Polyhedron make_polyhedron(std::vector<Vec3q> vertices, const std::vector<std::vector<std::size_t>>& facets,
                            const std::string& source, const PolyhedronOptions& options = {});
 

@@ -73,8 +73,7 @@ std::vector<std::size_t> boundary_cycle(const CoplanarGroup& group, const std::v
 // Vertex v of the cycle between u and w, with the boundary running straight on through it.
 bool runs_straight(const Vec3q& u, const Vec3q& v, const Vec3q& w) {
   const Vec3q in = v - u, out = w - v;
-  const Vec3q c = cross(in, out);
-  return sgn(c.x) == 0 && sgn(c.y) == 0 && sgn(c.z) == 0 && sgn(dot(in, out)) > 0;
+  return is_zero(cross(in, out)) && sgn(dot(in, out)) > 0;
 }
 
 // How many output faces meet at each vertex, for the current merge decisions.

@@ -214,6 +214,43 @@ TEST(MakePolyhedron, MergeKeepsFacetsWhoseUnionIsNotStrictlyConvex) {
   for (std::size_t f = 0; f < 14; ++f) EXPECT_EQ(p.faces[f].source_facets, std::vector<std::size_t>{f});
 }
 
+// A square frame [0,3]^2 x [0,1] with the hole [1,2]^2: genus 1, top and bottom made of four
+// convex trapezoids each. Outer corners O_k = k, inner corners I_k = 4 + k at z = 0, +8 at z = 1.
+LPrism square_frame() {
+  const int outer[4][2] = {{0, 0}, {3, 0}, {3, 3}, {0, 3}}, inner[4][2] = {{1, 1}, {2, 1}, {2, 2}, {1, 2}};
+  LPrism frame;
+  for (int z = 0; z < 2; ++z) {
+    for (const auto& xy : outer) frame.vertices.push_back(q(xy[0], xy[1], z));
+    for (const auto& xy : inner) frame.vertices.push_back(q(xy[0], xy[1], z));
+  }
+  for (std::size_t k = 0; k < 4; ++k) {
+    const std::size_t o = k, o1 = (k + 1) % 4, i = 4 + k, i1 = 4 + (k + 1) % 4;
+    frame.facets.push_back({o + 8, o1 + 8, i1 + 8, i + 8});  // top, CCW seen from +z
+    frame.facets.push_back({i, i1, o1, o});                  // bottom
+    frame.facets.push_back({o, o1, o1 + 8, o + 8});          // outer wall
+    frame.facets.push_back({i1, i, i + 8, i1 + 8});          // wall of the hole, facing into it
+  }
+  return frame;
+}
+
+TEST(MakePolyhedron, GenusOneFrameIsAcceptedAndItsAnnulusNotMerged) {
+  const LPrism frame = square_frame();
+  const Vec3q outer_wall[4] = {q(0, 1, 0), q(-1, 0, 0), q(0, -1, 0), q(1, 0, 0)};
+  const Vec3q hole_wall[4] = {q(0, -1, 0), q(1, 0, 0), q(0, 1, 0), q(-1, 0, 0)};  // into the material
+  for (bool merge : {false, true}) {
+    SCOPED_TRACE(merge);
+    // The four top trapezoids are coplanar and edge-connected, but their union has a hole.
+    Polyhedron p = make_polyhedron(frame.vertices, frame.facets, "frame", {.merge_coplanar = merge});
+    ASSERT_EQ(p.faces.size(), 16u);
+    for (std::size_t k = 0; k < 4; ++k) {
+      EXPECT_EQ(p.faces[4 * k].normal, q(0, 0, -1));
+      EXPECT_EQ(p.faces[4 * k + 1].normal, q(0, 0, 1));
+      EXPECT_EQ(p.faces[4 * k + 2].normal, outer_wall[k]);
+      EXPECT_EQ(p.faces[4 * k + 3].normal, hole_wall[k]);
+    }
+  }
+}
+
 TEST(MakePolyhedron, UnusedVerticesAreDropped) {
   std::vector<Vec3q> v = cube_vertices();
   v.insert(v.begin(), q(9, 9, 9));
