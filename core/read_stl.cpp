@@ -45,8 +45,7 @@ class AsciiStl {
   AsciiStl(std::string_view text, const std::string& source) : lines_(text, '\0'), source_(source) {}
 
   RawMesh read() && {
-    const TextLine solid = next_line("'solid'");
-    if (!same_keyword(solid.tokens[0], "solid")) wrong(solid, "'solid'");
+    next_line("'solid'");  // is_ascii_stl has seen it
     for (;;) {
       const TextLine facet = next_line("'facet normal' or 'endsolid'");
       if (same_keyword(facet.tokens[0], "endsolid")) break;
