@@ -3,9 +3,11 @@
 #pragma once
 //
 // A point is held as (α, X(α)/D(α), Y(α)/D(α), Z(α)/D(α)): α a real root, isolated exactly, of a square-free
-// integer polynomial of degree ≤ 8, and X, Y, Z, D rational polynomials with D(α) ≠ 0. The sign of a rational
-// quadric at the point is the sign of one univariate polynomial at α, decided by CGAL's
-// Algebraic_kernel_d_1. The CGAL types stay in algebraic_points.cpp. Method: papers/exact-method.md §3.
+// integer polynomial (degree ≤ 8 for three quadrics in general position), and X, Y, Z, D integer
+// polynomials with D(α) ≠ 0. The sign of a rational quadric at the point is the sign of one univariate
+// polynomial at α: an MPFI filter, then CGAL's Algebraic_kernel_d_1. The CGAL types stay in
+// algebraic_points.cpp. Method: papers/exact-method.md §3. Copies share state that refining α mutates:
+// one point (and its copies) must not be used by two threads at once.
 
 #include "core/rational.h"
 #include "core/vec3.h"
