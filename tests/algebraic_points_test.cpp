@@ -156,6 +156,24 @@ TEST(CriticalPoints, ExtremesOfALinearFunctionOnCircles) {
   EXPECT_EQ(count_equal(on_cone, {Rational(-3, 5), Rational(-4, 5), 1}), 1);
 }
 
+TEST(CriticalPoints, ATangencyPointIsACandidateForEveryDirection) {
+  // Q2 = (x−p)ᵀB(x−p) + g·(x−p) with g ∥ ∇Q1(p): tangent to the cone Q1 at p = (1, 0, 1). The two surfaces
+  // touch there (the touching cells' case), so det(c, ∇Q1, ∇Q2) vanishes at p whatever c is.
+  const Quadric cone = square_minus(ex, 0) + square_minus(ey, 0) + Rational(-1) * square_minus(ez, 0);
+  const Vec3q p{1, 0, 1};
+  Mat3q B = {{{1, 1, 0}, {1, 2, -1}, {0, -1, 3}}};
+  const Quadric tangent = centred(B, p) + affine(Vec3q{1, 0, -1}, p);
+  ASSERT_EQ(cone(p), 0);
+  ASSERT_EQ(tangent(p), 0);
+  for (const Vec3q& c : {Vec3q{3, 5, 7}, Vec3q{-2, 1, 4}, Vec3q{1, -6, 1}}) {
+    const auto points = critical_points(c, cone, tangent);
+    EXPECT_LE(points.size(), 8u);
+    EXPECT_EQ(count_equal(points, p), 1);
+  }
+  // And p is a double point of the curve's section by a plane through it: a double root in elimination.
+  EXPECT_EQ(count_equal(intersect(cone, tangent, affine(Vec3q{2, 3, -1}, p)), p), 1);
+}
+
 // ---- An independent numerical solve: Newton's method from a grid, then refined in 256-bit floats ---------
 
 namespace {
