@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 namespace regrasp {
@@ -15,9 +16,13 @@ using Combo = std::array<std::size_t, 4>;  // face ids, strictly increasing
 
 enum class ComboMethod { range_tree, brute_force };
 
-// Inputs: normals (one per face, exact, any positive scale), mu > 0.
-// Output: every combo once, sorted lexicographically.
+// Inputs: normals (one per face, exact, non-zero, any positive scale), mu >= 0
+// (mu = 0: plain positive spanning). Output: every combo once, sorted lexicographically.
 std::vector<Combo> enumerate_combos(const std::vector<Vec3q>& normals, const Rational& mu,
                                     ComboMethod method = ComboMethod::range_tree);
+
+// The same combos handed to `visit` one by one, in no particular order, without storing them.
+void for_each_combo(const std::vector<Vec3q>& normals, const Rational& mu, ComboMethod method,
+                    const std::function<void(const Combo&)>& visit);
 
 }  // namespace regrasp
