@@ -3,6 +3,7 @@
 // monotonicity of the exact angle keys the range search sorts and boxes by.
 #include "core/combos.h"
 
+#include "core/read_polyhedron.h"
 #include "core/rigid_motion.h"
 #include "core/sphere_sort_keys.h"
 #include "random_polyhedron.h"
@@ -11,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 namespace regrasp {
@@ -102,6 +104,21 @@ TEST(Combos, RangeTreeEqualsBruteForceOnRandomPolyhedra) {
     total += brute.size();
   }
   EXPECT_GT(total, 1000u);
+}
+
+// Every bundled object up to 160 faces (brute force on random-400 alone would take minutes).
+TEST(Combos, RangeTreeEqualsBruteForceOnBundledObjects) {
+  int objects = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(REGRASP_SOURCE_DIR "/data/objects")) {
+    if (entry.path().extension() != ".off") continue;
+    Polyhedron p = read_polyhedron(entry.path().string());
+    if (p.faces.size() > 160) continue;
+    SCOPED_TRACE(entry.path().filename().string());
+    EXPECT_EQ(enumerate_combos(face_normals(p), Rational(1, 5), ComboMethod::range_tree),
+              enumerate_combos(face_normals(p), Rational(1, 5), ComboMethod::brute_force));
+    ++objects;
+  }
+  EXPECT_GE(objects, 10);
 }
 
 // Nothing spans once mu >= 1/(2 sqrt 2): 99/280 is just above it.
