@@ -6,5 +6,7 @@
 
 namespace regrasp::cli {
 
+void add_info_command(CLI::App& app);
+void add_combos_command(CLI::App& app);
 
 }  // namespace regrasp::cli

@@ -7,6 +7,8 @@
 int main(int argc, char** argv) {
   CLI::App app{"regrasp: exact switching graphs and regrasp plans for a five-fingered hand"};
   app.require_subcommand(1);
+  regrasp::cli::add_info_command(app);
+  regrasp::cli::add_combos_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,78 @@
+// `regrasp combos OBJECT --mu 1/5`: every set of four faces whose normals theta-positively span R^3.
+#include "apps/regrasp/cli_common.h"
+#include "apps/regrasp/commands.h"
+#include "core/combos.h"
+#include "core/spanning_margin.h"
+#include "graph/graph_json.h"
+
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <memory>
+
+namespace regrasp::cli {
+namespace {
+
+struct CombosOptions {
+  ObjectOptions object;
+  std::string mu = "1/5";
+  ComboMethod method = ComboMethod::range_tree;
+  std::string output;
+};
+
+const std::map<std::string, ComboMethod> combo_methods{{"range-tree", ComboMethod::range_tree},
+                                                       {"brute-force", ComboMethod::brute_force}};
+
+// Says why nothing was found: the normals never span, or mu is too large for this object.
+void explain_no_combo(const std::vector<Vec3q>& normals, const Rational& mu) {
+  std::optional<RationalBounds> largest = largest_mu_bounds(normals);
+  if (!largest) {
+    std::cout << "no four face normals positively span R^3: this object has no combo for any mu\n";
+    return;
+  }
+  std::cout << "no combo: mu = " << to_string(mu) << " is at least this object's largest mu* ~ "
+            << std::setprecision(12) << largest->lo.get_d()
+            << " (no object has a combo once mu >= 1/(2 sqrt 2) ~ 0.354; useful values are about 0.05 to 0.33)\n";
+}
+
+void run_combos(const CombosOptions& options) {
+  Rational mu = parse_mu(options.mu);
+  Polyhedron p = load_object(options.object);
+  std::vector<Vec3q> normals;
+  for (const Face& f : p.faces) normals.push_back(f.normal);
+  auto start = std::chrono::steady_clock::now();
+  std::vector<Combo> combos = enumerate_combos(normals, mu, options.method);
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  std::cout << combos.size() << " combos (" << p.faces.size() << " faces, mu = " << to_string(mu) << ", "
+            << seconds << " s)\n";
+  if (combos.empty()) explain_no_combo(normals, mu);
+  if (options.output.empty()) return;
+  SwitchingGraph g;
+  g.object = describe_object(options.object.path, p);
+  g.mu = mu;
+  g.method.name = "combos";
+  for (const auto& [name, m] : combo_methods)
+    if (m == options.method) g.method.parameters["enumerator"] = name;
+  g.combos = std::move(combos);
+  g.timing["combos"] = seconds;
+  update_counts(g);
+  write_output_file(options.output, [&](std::ostream& out) { write_switching_graph(out, g); });
+}
+
+}  // namespace
+
+void add_combos_command(CLI::App& app) {
+  auto options = std::make_shared<CombosOptions>();
+  CLI::App* command = app.add_subcommand("combos", "Enumerate the combos: four faces whose normals theta-span R^3");
+  add_object_options(*command, options->object);
+  add_mu_option(*command, options->mu);
+  command->add_option("--method", options->method, "Enumerator")
+      ->transform(CLI::CheckedTransformer(combo_methods, CLI::ignore_case))
+      ->default_str("range-tree");
+  command->add_option("-o,--output", options->output, "Write the combos as JSON to this file ('-' for stdout)");
+  command->callback([options] { run_combos(*options); });
+}
+
+}  // namespace regrasp::cli
