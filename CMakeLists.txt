@@ -65,6 +65,7 @@ foreach(src ${_benches})
   get_filename_component(stem ${src} NAME_WE)
   add_executable(${stem} ${src})
   target_link_libraries(${stem} PRIVATE ${regrasp_libraries} benchmark::benchmark)
+  target_compile_definitions(${stem} PRIVATE REGRASP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endforeach()
 
 # Tests: one GoogleTest program per tests/*_test.cpp, all registered with CTest.

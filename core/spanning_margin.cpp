@@ -2,6 +2,7 @@
 #include "core/spanning_margin.h"
 
 #include "core/combos.h"
+#include "core/tetrahedron_facets.h"
 #include "core/theta_spanning.h"
 
 #include <CGAL/Interval_nt.h>
@@ -14,8 +15,6 @@ namespace {
 
 using Interval = CGAL::Interval_nt<false>;
 using Vec3i = Vec3<Interval>;
-
-constexpr std::array<std::array<int, 3>, 4> kFacets{{{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}}};
 
 struct IntervalNormal {
   Vec3i n;
@@ -42,7 +41,7 @@ Interval facet_distance(const IntervalNormal& a, const IntervalNormal& b, const 
 Interval sigma(const std::array<const IntervalNormal*, 4>& n, double stop_below) {
   CGAL::Protect_FPU_rounding<true> upward;
   Interval s(1);
-  for (const auto& f : kFacets) {
+  for (const auto& f : kTetrahedronFacets) {
     s = CGAL::min(s, facet_distance(*n[f[0]], *n[f[1]], *n[f[2]]));
     if (s.sup() < stop_below) break;
   }

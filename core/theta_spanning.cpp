@@ -3,6 +3,7 @@
 #include "core/theta_spanning.h"
 
 #include "core/input_error.h"
+#include "core/tetrahedron_facets.h"
 
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Sqrt_extension.h>
@@ -18,15 +19,12 @@ using Vec3i = Vec3<Interval>;
 using QuadraticQ = CGAL::Sqrt_extension<Rational, Rational>;       // a + b sqrt(x)
 using BiquadraticQ = CGAL::Sqrt_extension<QuadraticQ, Rational>;   // A + B sqrt(y), A, B in Q(sqrt x)
 
-// The three facets of a vertex-opposite order: facet k omits normal k (k = 0..3).
-constexpr std::array<std::array<int, 3>, 4> kFacets{{{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}}};
-
-// The cofactor signs: lambda_k = (-1)^k det(the normals other than k), in the order of kFacets.
+// The cofactors lambda_k = (-1)^k det(the normals other than k, in increasing order).
 template <class NT>
 std::array<NT, 4> cofactors(const std::array<Vec3<NT>, 4>& n) {
   std::array<NT, 4> lambda;
   for (int k = 0; k < 4; ++k) {
-    const auto& f = kFacets[k];
+    const auto& f = kTetrahedronFacets[k];
     NT d = determinant(n[f[0]], n[f[1]], n[f[2]]);
     lambda[k] = (k % 2 == 0) ? d : NT(-d);
   }
@@ -73,7 +71,7 @@ bool exact_theta_spanning(const std::array<Vec3q, 4>& n, const std::array<Ration
                           const Rational& mu2) {
   if (!all_one_sign(cofactors(n))) return false;
   if (mu2 == 0) return true;
-  for (const auto& f : kFacets)
+  for (const auto& f : kTetrahedronFacets)
     if (!facet_beyond_sin_theta(n[f[0]], n[f[1]], n[f[2]], sq[f[0]], sq[f[1]], sq[f[2]], mu2))
       return false;
   return true;
@@ -116,7 +114,7 @@ struct ThetaSpanning::Data {
     if (has_positive && has_negative) return false;
     if (uncertain) return std::nullopt;
     bool undecided = false;
-    for (const auto& f : kFacets) {
+    for (const auto& f : kTetrahedronFacets) {
       Interval s = facet_excess(n[f[0]], n[f[1]], n[f[2]], lengths[id[f[0]]], lengths[id[f[1]]],
                                 lengths[id[f[2]]], interval_mu2);
       if (s.inf() >= 0) return false;

@@ -12,20 +12,17 @@
 #include <algorithm>
 #include <iterator>
 #include <utility>
+#include <vector>
 
 namespace regrasp {
 namespace {
 
 using Z = CGAL::Gmpz;
-using Q = CGAL::Gmpq;
 using Poly1 = CGAL::Polynomial<Z>;      // in x
 using Poly2 = CGAL::Polynomial<Poly1>;  // in x, y (outermost y)
 using Poly3 = CGAL::Polynomial<Poly2>;  // in x, y, z (outermost z)
 using AK = CGAL::Algebraic_kernel_d_1<Z>;
 using Real = AK::Algebraic_real_1;
-
-Q to_gmpq(const Rational& q) { return Q(q.get_mpq_t()); }
-Rational to_rational(const Q& q) { return Rational(q.mpq()); }
 
 Z to_gmpz(const Integer& n) { return Z(n.get_mpz_t()); }
 

@@ -3,20 +3,22 @@
 // monotonicity of the exact angle keys the range search sorts and boxes by.
 #include "core/combos.h"
 
+#include "core/read_polyhedron.h"
+#include "core/rigid_motion.h"
 #include "core/sphere_sort_keys.h"
+#include "random_polyhedron.h"
 #include "spanning_test_support.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 namespace regrasp {
 namespace {
 
 using testing::random_normals;
-using testing::random_quaternion;
-using testing::rotate;
 
 std::vector<Vec3q> octahedron_normals() {
   std::vector<Vec3q> n;
@@ -80,6 +82,45 @@ TEST(Combos, RangeTreeEqualsBruteForceOnRandomNormalSets) {
   EXPECT_GT(total, 10000u);  // the comparison is not vacuous
 }
 
+std::vector<Vec3q> face_normals(const Polyhedron& p) {
+  std::vector<Vec3q> normals;
+  for (const Face& f : p.faces) normals.push_back(f.normal);
+  return normals;
+}
+
+// Random convex hulls of 6 to 20 shell points (about 8 to 36 faces), and each moved by an exact
+// random rigid motion (normals rebuilt from the moved vertices): one combo set for all of them.
+TEST(Combos, RangeTreeEqualsBruteForceOnRandomPolyhedra) {
+  std::mt19937_64 engine(12);
+  std::size_t total = 0;
+  for (unsigned seed = 0; seed < 220; ++seed) {
+    Polyhedron p = testkit::random_convex_polyhedron(seed, 6 + seed % 15, seed % 3 ? 1000 : 6);
+    const Rational mu = seed % 2 ? Rational(1, 5) : Rational(1, 12);
+    SCOPED_TRACE(::testing::Message() << "seed " << seed << " faces " << p.faces.size());
+    auto brute = enumerate_combos(face_normals(p), mu, ComboMethod::brute_force);
+    EXPECT_EQ(enumerate_combos(face_normals(p), mu, ComboMethod::range_tree), brute);
+    Polyhedron q = moved(p, testkit::random_rigid_motion(engine));
+    EXPECT_EQ(enumerate_combos(face_normals(q), mu, ComboMethod::range_tree), brute);
+    total += brute.size();
+  }
+  EXPECT_GT(total, 1000u);
+}
+
+// Every bundled object up to 160 faces (brute force on random-400 alone would take minutes).
+TEST(Combos, RangeTreeEqualsBruteForceOnBundledObjects) {
+  int objects = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(REGRASP_SOURCE_DIR "/data/objects")) {
+    if (entry.path().extension() != ".off") continue;
+    Polyhedron p = read_polyhedron(entry.path().string());
+    if (p.faces.size() > 160) continue;
+    SCOPED_TRACE(entry.path().filename().string());
+    EXPECT_EQ(enumerate_combos(face_normals(p), Rational(1, 5), ComboMethod::range_tree),
+              enumerate_combos(face_normals(p), Rational(1, 5), ComboMethod::brute_force));
+    ++objects;
+  }
+  EXPECT_GE(objects, 10);
+}
+
 // Nothing spans once mu >= 1/(2 sqrt 2): 99/280 is just above it.
 TEST(Combos, NoneFromOneOverTwoRootTwo) {
   std::mt19937 rng(2);
@@ -94,14 +135,19 @@ TEST(Combos, NoneFromOneOverTwoRootTwo) {
 // positive rescaling of each normal.
 TEST(Combos, InvariantUnderExactRotationsAndScaling) {
   std::mt19937 rng(4);
+  std::mt19937_64 engine(4);
   std::uniform_int_distribution<int> scale(1, 50);
   for (int trial = 0; trial < 60; ++trial) {
     auto normals = random_normals(rng, 16, trial % 2 ? 2 : 30);
     Rational mu = trial % 3 ? Rational(1, 5) : Rational(0);
     auto combos = enumerate_combos(normals, mu);
-    auto q = random_quaternion(rng);
+    Matrix3q r = testkit::random_rotation(engine);
     std::vector<Vec3q> turned;
-    for (const Vec3q& v : normals) turned.push_back(Rational(scale(rng), scale(rng)) * rotate(q, v));
+    for (const Vec3q& v : normals) {
+      Rational s(scale(rng), scale(rng));
+      s.canonicalize();
+      turned.push_back(s * (r * v));
+    }
     SCOPED_TRACE(trial);
     EXPECT_EQ(enumerate_combos(turned, mu), combos);
     EXPECT_EQ(enumerate_combos(turned, mu, ComboMethod::brute_force), combos);

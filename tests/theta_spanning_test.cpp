@@ -3,7 +3,9 @@
 #include "core/theta_spanning.h"
 
 #include "core/input_error.h"
+#include "core/rigid_motion.h"
 #include "core/spanning_margin.h"
+#include "random_polyhedron.h"
 #include "spanning_test_support.h"
 
 #include <gtest/gtest.h>
@@ -15,8 +17,6 @@ namespace regrasp {
 namespace {
 
 using testing::random_normals;
-using testing::random_quaternion;
-using testing::rotate;
 
 using Quad = std::array<Vec3q, 4>;
 
@@ -89,13 +89,13 @@ TEST(ThetaSpanning, ExactBoundaryIsNotSpanning) {
 // An exact rotation keeps rational unit vectors rational, so the boundary cases stay exact ties
 // in general position (no normal on an axis any more).
 TEST(ThetaSpanning, ExactBoundaryIsNotSpanningAfterRotations) {
-  std::mt19937 rng(7);
+  std::mt19937_64 engine(7);
   for (int trial = 0; trial < 20; ++trial) {
-    auto q = random_quaternion(rng);
+    Matrix3q r = testkit::random_rotation(engine);
     SCOPED_TRACE(trial);
     Quad a = boundary_at_seven_twentyfourths(), b = boundary_at_one_third();
-    for (auto& v : a) v = rotate(q, v);
-    for (auto& v : b) v = rotate(q, v);
+    for (auto& v : a) v = r * v;
+    for (auto& v : b) v = r * v;
     expect_boundary(a, Rational(7, 24));
     expect_boundary(b, Rational(1, 3));
   }
