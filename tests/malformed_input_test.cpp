@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -94,7 +96,9 @@ TEST(MalformedInput, DirectoryIsRefused) {
 }
 
 TEST(MalformedInput, ExtensionIsCaseInsensitiveAndRequired) {
-  const std::string dir = testing::TempDir();
+  // A directory of this process's own: ctest runs test programs in parallel.
+  const std::string dir = testing::TempDir() + "/regrasp_ext_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
   std::ofstream(dir + "/regrasp_upper.OFF") << "OFF\n0 0 0\n";
   EXPECT_EQ(error_of(dir + "/regrasp_upper.OFF"), dir + "/regrasp_upper.OFF: empty object (no faces)");
   std::ofstream(dir + "/regrasp_no_extension") << "OFF\n0 0 0\n";

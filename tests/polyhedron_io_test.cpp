@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <fstream>
 #include <sstream>
 
@@ -84,7 +86,8 @@ TEST(WriteOff, NumbersAreExactText) {
 }
 
 Polyhedron round_trip(const Polyhedron& p) {
-  const std::string path = testing::TempDir() + "/regrasp_round_trip.off";
+  // One file per process: ctest runs tests in parallel (and other checkouts may run at once).
+  const std::string path = testing::TempDir() + "/regrasp_round_trip_" + std::to_string(::getpid()) + ".off";
   {
     std::ofstream out(path);
     write_off(out, p);
