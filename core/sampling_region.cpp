@@ -306,20 +306,22 @@ Box focus_cell_margin_box(const Polyhedron& polyhedron, const Combo& combo, cons
 std::optional<Box> focus_cell_box(const Polyhedron& polyhedron, const Combo& combo, const Rational& mu) {
   const ComboFrame frame = combo_frame(polyhedron, combo, mu);
   const Rational cap = margin_radius(frame, mu);
-  // bounds[pattern][2k] bounds x_k - c_k from above on the piece, bounds[pattern][2k+1] from below (negated).
-  std::array<std::array<Rational, 6>, 16> bounds;
+  std::array<FaceHalfSpaces, 6> faces;  // per direction d: u = +e_{d/2} for even d, -e_{d/2} for odd d
   for (int d = 0; d < 6; ++d) {
     Vec3q u{0, 0, 0};
     coordinate(u, d / 2) = d % 2 == 0 ? 1 : -1;
-    const FaceHalfSpaces faces = face_half_spaces(frame, mu, u);
-    for (unsigned pattern = 0; pattern < 16; ++pattern)
-      bounds[pattern][d] = piece_bound(faces, pattern, d / 2, d % 2 == 0 ? 1 : -1, cap);
+    faces[d] = face_half_spaces(frame, mu, u);
   }
   std::optional<Box> cell;  // relative to frame.c
-  for (const auto& b : bounds) {
-    const Box piece{{-b[1], -b[3], -b[5]}, {b[0], b[2], b[4]}};
-    if (piece.lo.x > piece.hi.x || piece.lo.y > piece.hi.y || piece.lo.z > piece.hi.z) continue;  // certified empty
-    cell = cell ? hull(*cell, piece) : piece;
+  for (unsigned pattern = 0; pattern < 16; ++pattern) {
+    Box piece;
+    bool empty = false;
+    for (int k = 0; k < 3 && !empty; ++k) {
+      coordinate(piece.hi, k) = piece_bound(faces[2 * k], pattern, k, 1, cap);
+      coordinate(piece.lo, k) = -piece_bound(faces[2 * k + 1], pattern, k, -1, cap);
+      empty = coordinate(piece.lo, k) > coordinate(piece.hi, k);  // certified empty: skip the other axes
+    }
+    if (!empty) cell = cell ? hull(*cell, piece) : piece;
   }
   if (!cell) return std::nullopt;
   const long e = frame.grid_exponent;
