@@ -8,5 +8,7 @@ namespace regrasp::cli {
 
 void add_info_command(CLI::App& app);
 void add_combos_command(CLI::App& app);
+// regrasp graph OBJECT --method sampling ... -o graph.json (graph_command.cpp)
+void add_graph_command(CLI::App& app);
 
 }  // namespace regrasp::cli

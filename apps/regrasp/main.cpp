@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   regrasp::cli::add_info_command(app);
   regrasp::cli::add_combos_command(app);
+  regrasp::cli::add_graph_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,153 @@
+// `regrasp graph OBJECT --method M -o graph.json`: builds the switching graph of an object with one of
+// the methods of SPEC §4 and writes it as regrasp-switching-graph/1, with a one-line summary.
+#include "apps/regrasp/cli_common.h"
+#include "apps/regrasp/commands.h"
+#include "core/combos.h"
+#include "core/input_error.h"
+#include "core/progress.h"
+#include "core/sampling_region.h"
+#include "graph/graph_json.h"
+#include "graph/sampling_builder.h"
+
+#include <tbb/global_control.h>
+
+#include <charconv>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+
+namespace regrasp::cli {
+namespace {
+
+struct SamplingCommandOptions {
+  std::uint64_t samples = 20000;
+  std::string seed = "1";  // text: CLI11 would wrap "-1" and saturate overflows of an unsigned option
+  std::string region = "paper";
+  std::string region_factor = "4";
+};
+
+struct GraphOptions {
+  ObjectOptions object;
+  std::string mu = "1/5";
+  std::string method = "sampling";
+  std::string output;
+  unsigned threads = 0;
+  bool quiet = false;
+  SamplingCommandOptions sampling;
+};
+
+// What every method gets: the validated object, mu and its combos.
+struct GraphInput {
+  const Polyhedron& polyhedron;
+  const Rational& mu;
+  std::vector<Combo> combos;
+  const GraphOptions& options;
+};
+
+std::uint64_t parse_seed(const std::string& text) {
+  std::uint64_t seed = 0;
+  auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), seed);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size())
+    throw InputError("--seed: '" + text + "' is not an integer from 0 to 18446744073709551615");
+  return seed;
+}
+
+SwitchingGraph run_sampling(GraphInput input) {
+  const SamplingCommandOptions& o = input.options.sampling;
+  const std::uint64_t seed = parse_seed(o.seed);
+  std::optional<Rational> factor = parse_rational(o.region_factor);
+  if (!factor || *factor <= 0)
+    throw InputError("--region-factor: '" + o.region_factor + "' must be a positive rational (such as 4 or 5/2)");
+  Box region = o.region == "guaranteed" ? guaranteed_sampling_region(input.polyhedron, input.combos, input.mu)
+                                        : paper_sampling_region(input.polyhedron, *factor);
+  Progress progress("sampling", o.samples, input.options.quiet);
+  SamplingOptions sampling{o.samples, seed, region, &progress};
+  SwitchingGraph g = build_by_sampling(input.polyhedron, input.mu, std::move(input.combos), sampling);
+  g.method.parameters["region"] = o.region;
+  if (o.region == "paper") g.method.parameters["region_factor"] = to_string(*factor);
+  return g;
+}
+
+// The methods by name; a new method adds its entry here and its options in add_graph_command.
+using MethodRunner = SwitchingGraph (*)(GraphInput);
+const std::map<std::string, MethodRunner>& methods() {
+  static const std::map<std::string, MethodRunner> table = {{"sampling", run_sampling}};
+  return table;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+void run_graph(const GraphOptions& options) {
+  auto start = std::chrono::steady_clock::now();
+  std::optional<tbb::global_control> threads;
+  if (options.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, options.threads);
+  Rational mu = parse_mu(options.mu);
+  MethodRunner method = methods().at(options.method);  // CLI11 has checked the name
+
+  auto stage = std::chrono::steady_clock::now();
+  Polyhedron polyhedron = load_object(options.object);
+  double read_seconds = seconds_since(stage);
+  stage = std::chrono::steady_clock::now();
+  std::vector<Vec3q> normals;
+  for (const Face& f : polyhedron.faces) normals.push_back(f.normal);
+  std::vector<Combo> combos = enumerate_combos(normals, mu);
+  double combo_seconds = seconds_since(stage);
+  if (combos.empty() && 8 * mu * mu >= 1)
+    std::cerr << "regrasp: note: no combo exists for mu >= 1/(2 sqrt 2) ~ 0.354 (SPEC §2); try --mu 1/5\n";
+
+  SwitchingGraph g = method(GraphInput{polyhedron, mu, std::move(combos), options});
+  g.object = describe_object(options.object.path, polyhedron);
+  g.timing["read"] = read_seconds;
+  g.timing["combos"] = combo_seconds;
+  g.timing["total"] = seconds_since(start);
+  write_output_file(options.output, [&g](std::ostream& out) { write_switching_graph(out, g); });
+
+  std::FILE* summary = options.output == "-" ? stderr : stdout;
+  std::fprintf(summary, "%s: %zu combos, %zu cells, %zu links (%s) in %.3f s -> %s\n", options.object.path.c_str(),
+               g.combos.size(), g.cells.size(), g.links.size(), options.method.c_str(), g.timing["total"],
+               options.output.c_str());
+}
+
+}  // namespace
+
+void add_graph_command(CLI::App& app) {
+  auto options = std::make_shared<GraphOptions>();
+  CLI::App* command = app.add_subcommand("graph", "Build the switching graph of an object (SPEC §4)");
+  add_object_options(*command, options->object);
+  add_mu_option(*command, options->mu);
+  std::vector<std::string> names;
+  for (const auto& entry : methods()) names.push_back(entry.first);
+  command->add_option("--method", options->method, "How to build the graph")
+      ->check(CLI::IsMember(names))
+      ->capture_default_str();
+  command->add_option("-o,--output", options->output, "Output file (regrasp-switching-graph/1 JSON; - for stdout)")
+      ->required();
+  command->add_option("--threads", options->threads, "Worker threads (0: all cores); results do not depend on it")
+      ->check(CLI::Range(0u, 4096u))
+      ->capture_default_str();
+  command->add_flag("--quiet", options->quiet, "No progress line");
+
+  CLI::Option_group* sampling = command->add_option_group("sampling", "Options of --method sampling");
+  sampling->add_option("--samples", options->sampling.samples, "Number of sample points")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{4294967294}))
+      ->capture_default_str();
+  sampling->add_option("--seed", options->sampling.seed, "Seed of the sample sequence (0 to 2^64 - 1)")
+      ->capture_default_str();
+  sampling->add_option("--region", options->sampling.region,
+                       "paper: the bounding cube scaled by --region-factor about its centre; guaranteed: a box "
+                       "proved to hold every focus cell")
+      ->check(CLI::IsMember({"paper", "guaranteed"}))
+      ->capture_default_str();
+  sampling->add_option("--region-factor", options->sampling.region_factor,
+                       "Scale of the paper's region about the bounding box centre (rational)")
+      ->capture_default_str();
+
+  command->callback([options] { run_graph(*options); });
+}
+
+}  // namespace regrasp::cli
