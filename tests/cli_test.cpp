@@ -41,22 +41,26 @@ TEST(CliInfo, DescribesTheOctahedron) {
 // The octahedron's normals are the eight directions (±1,±1,±1); exactly two quadruples of them
 // positively span R^3 (the two regular tetrahedra), each with facet distance 1/3, so both are combos
 // iff sin(theta) < 1/3, i.e. mu < 1/(2 sqrt 2) = 0.35355...; 35/99 is below it, 99/280 above.
+// The first line of `regrasp combos OBJECT --mu MU`, which starts with the count.
+std::string combos_summary(const std::string& object, const std::string& mu) {
+  CommandResult r = run_regrasp("combos '" + object + "' --mu " + mu);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return r.out;
+}
+
 TEST(CliCombos, OctahedronHasTwoCombosBelowTheTetrahedralLimit) {
   for (const char* mu : {"1/5", "0.05", "35/99"}) {
     SCOPED_TRACE(mu);
-    CommandResult r = run_regrasp("combos '" + octahedron + "' --mu " + mu);
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_EQ(r.out.rfind("2 combos", 0), 0u) << r.out;
+    EXPECT_EQ(combos_summary(octahedron, mu).rfind("2 combos", 0), 0u);
   }
 }
 
 TEST(CliCombos, NoCombosAboveTheLimitAndTheUserIsTold) {
   for (const char* mu : {"99/280", "0.36", "1"}) {
     SCOPED_TRACE(mu);
-    CommandResult r = run_regrasp("combos '" + octahedron + "' --mu " + mu);
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_EQ(r.out.rfind("0 combos", 0), 0u) << r.out;
-    EXPECT_NE(r.out.find("is at least this object's largest mu* ~ 0.353553390593"), std::string::npos) << r.out;
+    std::string out = combos_summary(octahedron, mu);
+    EXPECT_EQ(out.rfind("0 combos", 0), 0u) << out;
+    EXPECT_NE(out.find("is at least this object's largest mu* ~ 0.353553390593"), std::string::npos) << out;
   }
 }
 
@@ -80,6 +84,20 @@ TEST(CliCombos, BothEnumeratorsWriteTheSameCombos) {
   EXPECT_EQ(ja["mu"], "1/10");
   EXPECT_EQ(ja["stats"]["combos"], ja["combos"].size());
   fs::remove_all(dir);
+}
+
+TEST(CliCombos, JsonOnStdoutIsCleanAndTheSummaryGoesToStderr) {
+  CommandResult r = run_regrasp("combos '" + octahedron + "' --mu 1/5 -o -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  nlohmann::json doc = nlohmann::json::parse(r.out);
+  ASSERT_EQ(doc["combos"].size(), 2u);
+  // The two inscribed tetrahedra of normals split the eight faces between them.
+  std::vector<int> faces;
+  for (const auto& combo : doc["combos"])
+    for (int f : combo) faces.push_back(f);
+  std::sort(faces.begin(), faces.end());
+  EXPECT_EQ(faces, (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7}));
+  EXPECT_EQ(r.err.rfind("2 combos", 0), 0u) << r.err;
 }
 
 TEST(CliErrors, BadMuIsRefused) {

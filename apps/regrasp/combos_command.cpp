@@ -25,13 +25,13 @@ const std::map<std::string, ComboMethod> combo_methods{{"range-tree", ComboMetho
                                                        {"brute-force", ComboMethod::brute_force}};
 
 // Says why nothing was found: the normals never span, or mu is too large for this object.
-void explain_no_combo(const std::vector<Vec3q>& normals, const Rational& mu) {
+void explain_no_combo(std::ostream& out, const std::vector<Vec3q>& normals, const Rational& mu) {
   std::optional<RationalBounds> largest = largest_mu_bounds(normals);
   if (!largest) {
-    std::cout << "no four face normals positively span R^3: this object has no combo for any mu\n";
+    out << "no four face normals positively span R^3: this object has no combo for any mu\n";
     return;
   }
-  std::cout << "no combo: mu = " << to_string(mu) << " is at least this object's largest mu* ~ "
+  out << "no combo: mu = " << to_string(mu) << " is at least this object's largest mu* ~ "
             << std::setprecision(12) << largest->lo.get_d()
             << " (no object has a combo once mu >= 1/(2 sqrt 2) ~ 0.354; useful values are about 0.05 to 0.33)\n";
 }
@@ -45,9 +45,11 @@ void run_combos(const CombosOptions& options) {
   std::vector<Combo> combos = enumerate_combos(normals, mu, options.method);
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  std::cout << combos.size() << " combos (" << p.faces.size() << " faces, mu = " << to_string(mu) << ", "
+  // With the JSON on stdout, the summary goes to stderr.
+  std::ostream& summary = options.output == "-" ? std::cerr : std::cout;
+  summary << combos.size() << " combos (" << p.faces.size() << " faces, mu = " << to_string(mu) << ", "
             << seconds << " s)\n";
-  if (combos.empty()) explain_no_combo(normals, mu);
+  if (combos.empty()) explain_no_combo(summary, normals, mu);
   if (options.output.empty()) return;
   SwitchingGraph g;
   g.object = describe_object(options.object.path, p);
