@@ -9,5 +9,8 @@ mu=${MU:-1/5}
 mkdir -p out
 ./build/regrasp info "$object"
 ./build/regrasp combos "$object" --mu "$mu" -o out/combos.json
+# The paper's sampling region (4x the bounding cube) and the region proven to hold every focus cell.
 ./build/regrasp graph "$object" --mu "$mu" --method sampling --samples 20000 --seed 1 -o out/graph-sampling.json
+./build/regrasp graph "$object" --mu "$mu" --method sampling --samples 20000 --seed 1 --region guaranteed \
+  -o out/graph-sampling-guaranteed.json
 echo "results in out/"

@@ -100,6 +100,15 @@ TEST(CliCombos, JsonOnStdoutIsCleanAndTheSummaryGoesToStderr) {
   EXPECT_EQ(r.err.rfind("2 combos", 0), 0u) << r.err;
 }
 
+TEST(CliHelp, EveryCommandHasHelp) {
+  for (const char* args : {"--help", "info --help", "combos --help", "graph --help"}) {
+    SCOPED_TRACE(args);
+    CommandResult r = run_regrasp(args);
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
+  }
+}
+
 TEST(CliErrors, BadMuIsRefused) {
   for (const char* mu : {"abc", "0", "-1/5", "1/0", "0.2.1", "''"}) {
     SCOPED_TRACE(mu);
@@ -117,8 +126,8 @@ TEST(CliErrors, NonsenseOptionsExitNonZero) {
                            "combos x.off --method simplex"}) {
     SCOPED_TRACE(args);
     CommandResult r = run_regrasp(args);
-    EXPECT_NE(r.exit_code, 0);
-    EXPECT_FALSE(r.err.empty());
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(line_count(r.err), 1u) << r.err;
   }
 }
 

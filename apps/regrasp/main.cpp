@@ -1,4 +1,5 @@
 // regrasp: exact switching graphs and regrasp plans for a five-fingered hand (see README.md).
+// Exit status: 0 success, 1 bad input (InputError), 2 bad usage, 3 internal error.
 #include "apps/regrasp/commands.h"
 #include "core/input_error.h"
 
@@ -13,7 +14,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --help-all
+    // A usage error: one line, like every other error, and exit status 2.
+    std::cerr << "regrasp: error: " << e.what() << " (see regrasp --help)\n";
+    return 2;
   } catch (const regrasp::InputError& e) {
     std::cerr << "regrasp: error: " << e.what() << '\n';
     return 1;
