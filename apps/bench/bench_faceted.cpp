@@ -1,0 +1,105 @@
+// Faceted method costs on the 42-face objects (mu = 1/10): one piece LP (4 faces) at m = 8..64, a cell (its
+// 16 pieces, early exit) and a link (32 pieces); and the share of TRUE pieces the certificate fast path
+// settles with inner/outer pyramids at each m (reported as counters: settled_interior/empty per level).
+#include "core/read_polyhedron.h"
+#include "core/union_volume.h"
+#include "quadric/certificate_search.h"
+#include "quadric/piece_lp.h"
+
+#include <benchmark/benchmark.h>
+
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace regrasp;
+
+const char* objects[] = {"paper-d-42.off", "random-42.off"};
+
+const Polyhedron& object(int i) {
+  static const std::vector<Polyhedron> all = [] {
+    std::vector<Polyhedron> v;
+    for (const char* name : objects) v.push_back(read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + name));
+    return v;
+  }();
+  return all[i];
+}
+
+// A deterministic spread of four-face sets: faces (k, k+7, k+17, k+29) mod n.
+std::vector<std::array<std::size_t, 5>> face_sets(const Polyhedron& p, std::size_t count) {
+  std::vector<std::array<std::size_t, 5>> out;
+  const std::size_t n = p.faces.size();
+  for (std::size_t k = 0; k < count; ++k) out.push_back({k % n, (k + 7) % n, (k + 17) % n, (k + 29) % n, (k + 37) % n});
+  return out;
+}
+
+void BM_PieceLp(benchmark::State& state) {
+  const Polyhedron& p = object(static_cast<int>(state.range(0)));
+  const FacetedUnionVolumes v(p, Rational(1, 10), static_cast<std::size_t>(state.range(1)), PyramidKind::outer);
+  const auto sets = face_sets(p, 64);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const auto& s = sets[k % sets.size()];
+    const unsigned pattern = static_cast<unsigned>(k++ % 16);
+    std::vector<const FacetedVolume*> piece;
+    for (std::size_t j = 0; j < 4; ++j) piece.push_back(&v.volume(s[j], (pattern >> j) & 1u ? Side::below : Side::above));
+    benchmark::DoNotOptimize(solve_piece(piece));
+  }
+  state.SetLabel(objects[state.range(0)]);
+}
+BENCHMARK(BM_PieceLp)->ArgsProduct({{0, 1}, {8, 16, 32, 64}})->Unit(benchmark::kMillisecond);
+
+// All pieces of a cell (16) or a link (32), without early exit: the worst case per cell and per link.
+void BM_AllPieces(benchmark::State& state) {
+  const Polyhedron& p = object(static_cast<int>(state.range(0)));
+  const std::size_t faces = static_cast<std::size_t>(state.range(1));
+  const FacetedUnionVolumes v(p, Rational(1, 10), 16, PyramidKind::outer);
+  const auto sets = face_sets(p, 16);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const auto& s = sets[k++ % sets.size()];
+    for (unsigned pattern = 0; pattern < (1u << faces); ++pattern) {
+      std::vector<const FacetedVolume*> piece;
+      for (std::size_t j = 0; j < faces; ++j)
+        piece.push_back(&v.volume(s[j], (pattern >> j) & 1u ? Side::below : Side::above));
+      benchmark::DoNotOptimize(solve_piece(piece));
+    }
+  }
+  state.SetLabel(std::string(objects[state.range(0)]) + (faces == 4 ? " cell" : " link"));
+}
+BENCHMARK(BM_AllPieces)->ArgsProduct({{0, 1}, {4, 5}})->Unit(benchmark::kMillisecond)->Iterations(4);
+
+// The certificate fast path on 4-face TRUE pieces: the share settled at each facet count.
+void BM_CertifyPieces(benchmark::State& state) {
+  const Polyhedron& p = object(static_cast<int>(state.range(0)));
+  const Rational mu(1, 10);
+  const FacetedLadder ladder(p, mu);
+  std::vector<UnionVolume> u;
+  for (std::size_t i = 0; i < p.faces.size(); ++i) u.emplace_back(p, i, mu);
+  const auto sets = face_sets(p, 8);
+  std::map<std::size_t, std::size_t> interior, empty;
+  std::size_t undecided = 0, pieces = 0;
+  for (auto _ : state)
+    for (const auto& s : sets)
+      for (unsigned pattern = 0; pattern < 16; ++pattern) {
+        std::vector<PieceFace> piece;
+        for (std::size_t j = 0; j < 4; ++j) piece.push_back({s[j], (pattern >> j) & 1u ? Side::below : Side::above});
+        const PieceVerdict v = certify_piece(p, mu, u, ladder, piece);
+        ++pieces;
+        if (v.kind == PieceVerdict::Kind::interior) ++interior[v.facets];
+        else if (v.kind == PieceVerdict::Kind::empty) ++empty[v.facets];
+        else ++undecided;
+      }
+  for (auto [m, c] : interior) state.counters["interior_m" + std::to_string(m)] = double(c) / pieces;
+  for (auto [m, c] : empty) state.counters["empty_m" + std::to_string(m)] = double(c) / pieces;
+  state.counters["undecided"] = double(undecided) / pieces;
+  state.SetLabel(objects[state.range(0)]);
+}
+BENCHMARK(BM_CertifyPieces)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,165 @@
+// Faceted cells and links: piece LPs over sign patterns, with pruning and witness reuse for links.
+#include "graph/faceted_builder.h"
+
+#include "quadric/faceted_volume.h"
+#include "quadric/piece_lp.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <map>
+#include <optional>
+
+namespace regrasp {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+Side side_of(unsigned pattern, std::size_t k) { return (pattern >> k) & 1u ? Side::below : Side::above; }
+
+CellStatus cell_status(PieceStatus s) {
+  return s == PieceStatus::interior ? CellStatus::interior
+         : s == PieceStatus::touching ? CellStatus::touching
+                                      : CellStatus::empty;
+}
+
+// A decided cell or link, with what the link pass needs: each piece's status once solved.
+struct Decision {
+  PieceStatus status = PieceStatus::empty;
+  std::optional<Vec3q> witness;
+  unsigned witness_pattern = 0;
+  std::vector<std::optional<PieceStatus>> pieces;  // by sign pattern; unset: not solved (early exit)
+  std::uint64_t lps = 0;
+};
+
+// Solves the pieces of `faces` in pattern order, stopping at the first interior one. `skip(pattern)` says
+// a piece is known to be empty.
+template <std::size_t K, class Skip>
+Decision decide(const FacetedUnionVolumes& volumes, const std::array<std::size_t, K>& faces, Skip skip) {
+  Decision d;
+  d.pieces.resize(1u << K);
+  for (unsigned pattern = 0; pattern < (1u << K); ++pattern) {
+    if (skip(pattern)) continue;
+    std::vector<const FacetedVolume*> piece;
+    for (std::size_t k = 0; k < K; ++k) piece.push_back(&volumes.volume(faces[k], side_of(pattern, k)));
+    const PieceSolution s = solve_piece(piece);
+    ++d.lps;
+    d.pieces[pattern] = s.status;
+    const bool better = !d.witness || (s.status == PieceStatus::interior && d.status != PieceStatus::interior);
+    if (s.status != PieceStatus::empty && better) {
+      d.status = s.status;
+      d.witness = s.point;
+      d.witness_pattern = pattern;
+    }
+    if (d.status == PieceStatus::interior) break;
+  }
+  return d;
+}
+
+// The sub-pattern, over a cell's four faces, of a pattern over the link's five faces.
+unsigned sub_pattern(unsigned pattern, const std::array<std::size_t, 5>& link, const Combo& cell) {
+  unsigned out = 0;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const std::size_t at = std::find(link.begin(), link.end(), cell[k]) - link.begin();
+    out |= ((pattern >> at) & 1u) << k;
+  }
+  return out;
+}
+
+}  // namespace
+
+SwitchingGraph build_faceted(const Polyhedron& polyhedron, const Rational& mu, std::vector<Combo> combos,
+                             const FacetedOptions& options) {
+  SwitchingGraph g;
+  g.mu = mu;
+  g.method.name = "faceted";
+  g.method.parameters["facets"] = static_cast<std::uint64_t>(options.facets);
+  g.method.parameters["side"] = std::string(to_string(options.side));
+  auto start = std::chrono::steady_clock::now();
+  const FacetedUnionVolumes volumes(polyhedron, mu, options.facets, options.side);
+
+  std::vector<Decision> cells(combos.size());
+  tbb::parallel_for(std::size_t{0}, combos.size(), [&](std::size_t i) {
+    cells[i] = decide(volumes, combos[i], [](unsigned) { return false; });
+    if (options.progress) options.progress->advance(1);
+  });
+  std::uint64_t lps = 0;
+  for (std::size_t i = 0; i < combos.size(); ++i) {
+    Cell& c = g.cells[combos[i]];
+    c.status = cell_status(cells[i].status);
+    c.witness = cells[i].witness;
+    lps += cells[i].lps;
+  }
+  g.timing["cells"] = seconds_since(start);
+
+  // Candidate links: pairs of non-empty cells sharing three faces, found through their shared triples.
+  start = std::chrono::steady_clock::now();
+  std::map<std::array<std::size_t, 3>, std::vector<std::size_t>> by_triple;
+  for (std::size_t i = 0; i < combos.size(); ++i) {
+    if (cells[i].status == PieceStatus::empty) continue;
+    for (std::size_t drop = 0; drop < 4; ++drop) {
+      std::array<std::size_t, 3> t;
+      for (std::size_t k = 0, j = 0; k < 4; ++k)
+        if (k != drop) t[j++] = combos[i][k];
+      by_triple[t].push_back(i);
+    }
+  }
+  std::vector<std::pair<std::size_t, std::size_t>> candidates;
+  for (const auto& [triple, members] : by_triple)
+    for (std::size_t a = 0; a < members.size(); ++a)
+      for (std::size_t b = a + 1; b < members.size(); ++b) candidates.emplace_back(members[a], members[b]);
+  std::sort(candidates.begin(), candidates.end());
+
+  std::vector<Decision> links(candidates.size());
+  std::atomic<std::uint64_t> reused{0};
+  tbb::parallel_for(std::size_t{0}, candidates.size(), [&](std::size_t l) {
+    const auto [a, b] = candidates[l];
+    const std::array<std::size_t, 5> faces = link_faces(make_link_key(combos[a], combos[b]));
+    // Reuse: a cell's interior witness strictly inside the fifth face's faceted volume is a link witness.
+    for (std::size_t end : {a, b}) {
+      const Decision& cell = cells[end];
+      if (cell.status != PieceStatus::interior) continue;
+      const std::size_t other = end == a ? b : a;
+      const std::size_t fifth = *std::find_if(combos[other].begin(), combos[other].end(), [&](std::size_t f) {
+        return std::find(combos[end].begin(), combos[end].end(), f) == combos[end].end();
+      });
+      for (Side side : {Side::above, Side::below})
+        if (locate(volumes.volume(fifth, side), *cell.witness) == Location::inside) {
+          links[l].status = PieceStatus::interior;
+          links[l].witness = cell.witness;
+          ++reused;
+          if (options.progress) options.progress->advance(1);
+          return;
+        }
+    }
+    links[l] = decide(volumes, faces, [&](unsigned pattern) {
+      for (std::size_t end : {a, b}) {
+        const std::optional<PieceStatus>& sub = cells[end].pieces[sub_pattern(pattern, faces, combos[end])];
+        if (sub && *sub == PieceStatus::empty) return true;
+      }
+      return false;
+    });
+    if (options.progress) options.progress->advance(1);
+  });
+  for (std::size_t l = 0; l < candidates.size(); ++l) {
+    Link& link = g.links[make_link_key(combos[candidates[l].first], combos[candidates[l].second])];
+    link.status = cell_status(links[l].status);
+    link.witness = links[l].witness;
+    lps += links[l].lps;
+  }
+  g.timing["links"] = seconds_since(start);
+
+  g.combos = std::move(combos);
+  update_counts(g);
+  g.stats["pieces_solved"] = lps;
+  g.stats["link_candidates"] = candidates.size();
+  g.stats["links_by_reuse"] = reused.load();
+  return g;
+}
+
+}  // namespace regrasp
