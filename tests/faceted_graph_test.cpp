@@ -79,12 +79,16 @@ TEST(FacetedGraph, TruncatedOctahedronEveryCellAndLinkInterior) {
     for (const auto& [combo, cell] : g.cells) {
       EXPECT_EQ(cell.status, CellStatus::interior);
       ASSERT_TRUE(cell.witness.has_value());
-      if (side == PyramidKind::inner) EXPECT_TRUE(strictly_inside(u, {combo.begin(), combo.end()}, *cell.witness));
+      if (side == PyramidKind::inner) {
+        EXPECT_TRUE(strictly_inside(u, {combo.begin(), combo.end()}, *cell.witness));
+      }
     }
     for (const auto& [key, link] : g.links) {
       EXPECT_EQ(link.status, CellStatus::interior);
       const auto five = link_faces(key);
-      if (side == PyramidKind::inner) EXPECT_TRUE(strictly_inside(u, {five.begin(), five.end()}, *link.witness));
+      if (side == PyramidKind::inner) {
+        EXPECT_TRUE(strictly_inside(u, {five.begin(), five.end()}, *link.witness));
+      }
     }
   }
   // The certificate fast path on the TRUE pieces: the all-above piece of every combo holds the centre.
@@ -99,21 +103,29 @@ TEST(FacetedGraph, TruncatedOctahedronEveryCellAndLinkInterior) {
 }
 
 // Inner ⊆ outer, witnesses of the inner graph inside the true union volumes, and every cell or link a random
-// point certifies (strictly inside the true union volumes of its faces) interior in the outer graph.
-void check_sandwich(const Polyhedron& p, const Rational& mu, std::size_t m, unsigned seed, std::size_t count) {
-  const std::vector<Combo> combos = quadruples(p, count);
+// point certifies (strictly inside the true union volumes of its faces) interior in the outer graph. Returns
+// how many cells the random points certified (the callers require some, else the last check is vacuous).
+std::size_t check_sandwich(const Polyhedron& p, const Rational& mu, std::size_t m, unsigned seed,
+                           const std::vector<Combo>& combos) {
   const SwitchingGraph in = build_faceted(p, mu, combos, {m, PyramidKind::inner, nullptr});
   const SwitchingGraph out = build_faceted(p, mu, combos, {m, PyramidKind::outer, nullptr});
   const std::vector<UnionVolume> u = union_volumes(p, mu);
   for (const auto& [combo, cell] : in.cells) {
     EXPECT_TRUE(at_least(out.cells.at(combo).status, cell.status));
-    if (cell.status == CellStatus::interior) EXPECT_TRUE(strictly_inside(u, {combo.begin(), combo.end()}, *cell.witness));
+    if (cell.status == CellStatus::interior) {
+      EXPECT_TRUE(strictly_inside(u, {combo.begin(), combo.end()}, *cell.witness));
+    }
   }
   for (const auto& [key, link] : in.links) {
-    ASSERT_TRUE(out.links.count(key));
+    if (!out.links.count(key)) {
+      ADD_FAILURE() << "an inner link is not a candidate of the outer graph";
+      continue;
+    }
     EXPECT_TRUE(at_least(out.links.at(key).status, link.status));
     const auto five = link_faces(key);
-    if (link.status == CellStatus::interior) EXPECT_TRUE(strictly_inside(u, {five.begin(), five.end()}, *link.witness));
+    if (link.status == CellStatus::interior) {
+      EXPECT_TRUE(strictly_inside(u, {five.begin(), five.end()}, *link.witness));
+    }
   }
   // Random points in the cube of side 4x the bounding box's largest extent about its centre.
   Vec3q lo = p.vertices[0], hi = p.vertices[0];
@@ -137,26 +149,34 @@ void check_sandwich(const Polyhedron& p, const Rational& mu, std::size_t m, unsi
     }
     for (const auto& [key, link] : out.links) {
       const auto five = link_faces(key);
-      if (std::all_of(five.begin(), five.end(), [&](std::size_t f) { return in_u[f]; }))
+      if (std::all_of(five.begin(), five.end(), [&](std::size_t f) { return in_u[f]; })) {
         EXPECT_EQ(link.status, CellStatus::interior);
+      }
     }
+  }
+  return certified;
+}
+
+TEST(FacetedGraph, InnerInsideOuterOnBundledObjects) {
+  std::size_t certified = 0;
+  for (const char* name : {"cube.off", "octahedron.off", "cuboctahedron.off", "truncated-tetrahedron.off",
+                           "rhombic-dodecahedron.off", "random-20.off", "paper-a-14.off"}) {
+    SCOPED_TRACE(name);
+    const Polyhedron p = bundled(name);
+    certified += check_sandwich(p, Rational(1, 5), 8, 1, quadruples(p, 40));
   }
   EXPECT_GT(certified, 0u);
 }
 
-TEST(FacetedGraph, InnerInsideOuterOnBundledObjects) {
-  for (const char* name : {"cube.off", "octahedron.off", "cuboctahedron.off", "truncated-tetrahedron.off",
-                           "rhombic-dodecahedron.off", "random-20.off", "paper-a-14.off"}) {
-    SCOPED_TRACE(name);
-    check_sandwich(bundled(name), Rational(1, 5), 8, 1, 40);
-  }
-}
-
 TEST(FacetedGraph, InnerInsideOuterOnRandomHulls) {
+  std::size_t certified = 0;
   for (unsigned seed = 1; seed <= 6; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    check_sandwich(testkit::random_convex_polyhedron(seed, 8 + seed % 4, 100), Rational(1, 6), seed % 2 ? 4 : 8, seed, 30);
+    const Polyhedron p = testkit::random_convex_polyhedron(seed, 10 + seed % 4);
+    const Rational mu(1, 10);
+    certified += check_sandwich(p, mu, seed % 2 ? 4 : 8, seed, combos_of(p, mu));
   }
+  EXPECT_GT(certified, 0u);
 }
 
 }  // namespace
