@@ -7,6 +7,7 @@
 #include "core/progress.h"
 #include "core/sampling_region.h"
 #include "graph/graph_json.h"
+#include "graph/faceted_builder.h"
 #include "graph/sampling_builder.h"
 
 #include <tbb/global_control.h>
@@ -37,6 +38,8 @@ struct GraphOptions {
   unsigned threads = 0;
   bool quiet = false;
   SamplingCommandOptions sampling;
+  std::size_t facets = 16;        // --method faceted
+  std::string side = "inner";
 };
 
 // What every method gets: the validated object, mu and its combos.
@@ -71,10 +74,17 @@ SwitchingGraph run_sampling(GraphInput input) {
   return g;
 }
 
+SwitchingGraph run_faceted(GraphInput input) {
+  const GraphOptions& o = input.options;
+  Progress progress("faceted", 0, o.quiet);
+  const FacetedOptions faceted{o.facets, o.side == "outer" ? PyramidKind::outer : PyramidKind::inner, &progress};
+  return build_faceted(input.polyhedron, input.mu, std::move(input.combos), faceted);
+}
+
 // The methods by name; a new method adds its entry here and its options in add_graph_command.
 using MethodRunner = SwitchingGraph (*)(GraphInput);
 const std::map<std::string, MethodRunner>& methods() {
-  static const std::map<std::string, MethodRunner> table = {{"sampling", run_sampling}};
+  static const std::map<std::string, MethodRunner> table = {{"faceted", run_faceted}, {"sampling", run_sampling}};
   return table;
 }
 
@@ -145,6 +155,14 @@ void add_graph_command(CLI::App& app) {
       ->capture_default_str();
   sampling->add_option("--region-factor", options->sampling.region_factor,
                        "Scale of the paper's region about the bounding box centre (rational)")
+      ->capture_default_str();
+
+  CLI::Option_group* faceted = command->add_option_group("faceted", "Options of --method faceted");
+  faceted->add_option("--facets", options->facets, "Facets of each friction-cone pyramid")
+      ->check(CLI::Range(std::size_t{3}, std::size_t{1024}))
+      ->capture_default_str();
+  faceted->add_option("--side", options->side, "inner: inscribed pyramids; outer: circumscribed")
+      ->check(CLI::IsMember({"inner", "outer"}))
       ->capture_default_str();
 
   command->callback([options] { run_graph(*options); });
