@@ -8,7 +8,7 @@
 #include "core/make_polyhedron.h"
 #include "core/union_volume.h"
 #include "quadric/algebraic_points.h"
-#include "random_polyhedron.h"
+#include "core/random_polyhedron.h"
 
 #include <gtest/gtest.h>
 
@@ -19,8 +19,6 @@
 #include <vector>
 
 using namespace regrasp;
-using testkit::random_rational;
-using testkit::uniform_integer;
 
 namespace {
 
@@ -73,7 +71,7 @@ Vec3q unit(const Vec3q& v) { return Rational(1) / exact_sqrt(squared_length(v)) 
 TEST(PieceBoundary, LocatingByPatchesAgreesWithTheUnionVolume) {
   std::mt19937_64 engine(4);
   for (unsigned seed : {1u, 2u, 3u}) {
-    const Polyhedron p = testkit::random_convex_polyhedron(seed, 10, 30);
+    const Polyhedron p = random_convex_polyhedron(seed, 10, 30);
     for (const Rational& mu : {Rational(1, 5), Rational(1, 3)})
       for (std::size_t f = 0; f < p.faces.size(); ++f) {
         const UnionVolume u(p, f, mu);
@@ -98,7 +96,7 @@ TEST(PieceBoundary, ConstructedBoundaryPointsLieOnTheirPatches) {
   std::mt19937_64 engine(7);
   const Polyhedron c = cube(4);
   for (int motion_id = 0; motion_id < 4; ++motion_id) {
-    const RigidMotion motion = motion_id == 0 ? RigidMotion{} : testkit::random_rigid_motion(engine);
+    const RigidMotion motion = motion_id == 0 ? RigidMotion{} : random_rigid_motion(engine);
     const Polyhedron p = moved(c, motion);
     for (const Rational& mu : {Rational(1, 5), Rational(3, 10)})
       for (Side side : kSides) {
@@ -158,7 +156,7 @@ TEST(PieceBoundary, ConstructedBoundaryPointsLieOnTheirPatches) {
 }
 
 TEST(PieceBoundary, EdgeStripsArePlanePairsThroughTheEdge) {
-  const Polyhedron p = testkit::random_convex_polyhedron(5, 10, 30);
+  const Polyhedron p = random_convex_polyhedron(5, 10, 30);
   for (std::size_t f = 0; f < p.faces.size(); ++f) {
     const PieceBoundary b = piece_boundary(p, f, Rational(1, 5), Side::below);
     for (std::size_t k = 0; k < b.strips.size(); ++k) {
@@ -177,7 +175,7 @@ TEST(PieceBoundary, ALineCrossesTheBoundaryWhereThePatchesSay) {
   // points the patches locate on the boundary; the convex piece meets the line in one segment, whose
   // rational points are inside per the UnionVolume.
   std::mt19937_64 engine(11);
-  const Polyhedron p = testkit::random_convex_polyhedron(8, 10, 30);
+  const Polyhedron p = random_convex_polyhedron(8, 10, 30);
   const Rational mu(1, 4);
   for (std::size_t f = 0; f < 3; ++f)
     for (Side side : kSides) {

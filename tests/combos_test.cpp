@@ -6,7 +6,7 @@
 #include "core/read_polyhedron.h"
 #include "core/rigid_motion.h"
 #include "core/sphere_sort_keys.h"
-#include "random_polyhedron.h"
+#include "core/random_polyhedron.h"
 #include "spanning_test_support.h"
 
 #include <gtest/gtest.h>
@@ -94,12 +94,12 @@ TEST(Combos, RangeTreeEqualsBruteForceOnRandomPolyhedra) {
   std::mt19937_64 engine(12);
   std::size_t total = 0;
   for (unsigned seed = 0; seed < 220; ++seed) {
-    Polyhedron p = testkit::random_convex_polyhedron(seed, 6 + seed % 15, seed % 3 ? 1000 : 6);
+    Polyhedron p = random_convex_polyhedron(seed, 6 + seed % 15, seed % 3 ? 1000 : 6);
     const Rational mu = seed % 2 ? Rational(1, 5) : Rational(1, 12);
     SCOPED_TRACE(::testing::Message() << "seed " << seed << " faces " << p.faces.size());
     auto brute = enumerate_combos(face_normals(p), mu, ComboMethod::brute_force);
     EXPECT_EQ(enumerate_combos(face_normals(p), mu, ComboMethod::range_tree), brute);
-    Polyhedron q = moved(p, testkit::random_rigid_motion(engine));
+    Polyhedron q = moved(p, random_rigid_motion(engine));
     EXPECT_EQ(enumerate_combos(face_normals(q), mu, ComboMethod::range_tree), brute);
     total += brute.size();
   }
@@ -141,7 +141,7 @@ TEST(Combos, InvariantUnderExactRotationsAndScaling) {
     auto normals = random_normals(rng, 16, trial % 2 ? 2 : 30);
     Rational mu = trial % 3 ? Rational(1, 5) : Rational(0);
     auto combos = enumerate_combos(normals, mu);
-    Matrix3q r = testkit::random_rotation(engine);
+    Matrix3q r = random_rotation(engine);
     std::vector<Vec3q> turned;
     for (const Vec3q& v : normals) {
       Rational s(scale(rng), scale(rng));

@@ -8,7 +8,7 @@
 #include "core/union_volume.h"
 #include "graph/faceted_builder.h"
 #include "quadric/certificate_search.h"
-#include "tests/random_polyhedron.h"
+#include "core/random_polyhedron.h"
 
 #include <gtest/gtest.h>
 
@@ -138,7 +138,7 @@ std::size_t check_sandwich(const Polyhedron& p, const Rational& mu, std::size_t 
   std::mt19937_64 engine(seed);
   std::size_t certified = 0;
   for (int k = 0; k < 400; ++k) {
-    auto coordinate = [&]() -> Rational { return half * testkit::random_rational(engine, 1000, 1) / 1000; };
+    auto coordinate = [&]() -> Rational { return half * random_rational(engine, 1000, 1) / 1000; };
     const Vec3q x = centre + Vec3q{coordinate(), coordinate(), coordinate()};
     std::vector<bool> in_u(p.faces.size());
     for (std::size_t f = 0; f < p.faces.size(); ++f) in_u[f] = u[f].locate(x) == Location::inside;
@@ -172,7 +172,7 @@ TEST(FacetedGraph, InnerInsideOuterOnRandomHulls) {
   std::size_t certified = 0;
   for (unsigned seed = 1; seed <= 6; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    const Polyhedron p = testkit::random_convex_polyhedron(seed, 10 + seed % 4);
+    const Polyhedron p = random_convex_polyhedron(seed, 10 + seed % 4);
     const Rational mu(1, 10);
     certified += check_sandwich(p, mu, seed % 2 ? 4 : 8, seed, combos_of(p, mu));
   }

@@ -5,7 +5,7 @@
 #include "core/union_volume.h"
 #include "quadric/faceted_pyramid.h"
 #include "quadric/faceted_volume.h"
-#include "tests/random_polyhedron.h"
+#include "core/random_polyhedron.h"
 
 #include <gtest/gtest.h>
 
@@ -15,8 +15,6 @@
 namespace {
 
 using namespace regrasp;
-using testkit::random_rational;
-using testkit::uniform_integer;
 
 // angle(d, N) <= atan mu, as cos^2 >= 1 / (1 + mu^2) with d·N > 0.
 bool within_cone(const Vec3q& d, const Vec3q& n, const Rational& mu) {
@@ -119,7 +117,7 @@ TEST(FacetedVolume, SandwichedAroundTheTrueUnionVolume) {
   std::mt19937_64 engine(5);
   std::size_t counts[3] = {0, 0, 0};  // inside inner, inside true only, inside outer only
   for (unsigned seed = 1; seed <= 4; ++seed) {
-    const Polyhedron p = testkit::random_convex_polyhedron(seed, 12, 20);
+    const Polyhedron p = random_convex_polyhedron(seed, 12, 20);
     for (const Rational& mu : {Rational(1, 5), Rational(1, 2)})
       for (std::size_t face = 0; face < p.faces.size(); face += 3) {
         const UnionVolume u(p, face, mu);
@@ -154,7 +152,7 @@ TEST(FacetedVolume, SandwichedAroundTheTrueUnionVolume) {
 // Every polygon corner is on the boundary of F ⊕ sC (it lies on the face plane), and each half-space is tight
 // at some corner: the H-representation has no facet that misses the polygon.
 TEST(FacetedVolume, CornersOnTheBoundaryAndEveryFacetTight) {
-  const Polyhedron p = testkit::random_convex_polyhedron(3, 10, 15);
+  const Polyhedron p = random_convex_polyhedron(3, 10, 15);
   for (std::size_t face = 0; face < p.faces.size(); ++face)
     for (PyramidKind kind : {PyramidKind::inner, PyramidKind::outer})
       for (Side side : {Side::above, Side::below}) {

@@ -8,7 +8,7 @@
 #include "core/read_polyhedron.h"
 #include "core/rigid_motion.h"
 #include "core/volume.h"
-#include "tests/random_polyhedron.h"
+#include "core/random_polyhedron.h"
 
 #include <gtest/gtest.h>
 
@@ -77,7 +77,7 @@ TEST(QuaternionRotation, RandomQuaternionsGiveExactRotations) {
   std::mt19937_64 engine(7);
   for (int trial = 0; trial < 200; ++trial) {
     SCOPED_TRACE(trial);
-    const Matrix3q r = testkit::random_rotation(engine, 50);
+    const Matrix3q r = random_rotation(engine, 50);
     EXPECT_EQ(r * transpose(r), identity);
     EXPECT_EQ(determinant(r), 1);
   }
@@ -126,7 +126,7 @@ TEST(ConvexHull, RandomHullsHoldEveryInputPointAndAreSpheres) {
     SCOPED_TRACE(seed);
     std::mt19937_64 engine(seed);
     // A coarse radius makes coplanar hull triangles common, so merged polygons get exercised.
-    const std::vector<Vec3q> points = testkit::random_shell_points(engine, 40, 6);
+    const std::vector<Vec3q> points = random_shell_points(engine, 40, 6);
     const Polyhedron hull = convex_hull_polyhedron(points);
     EXPECT_EQ(euler_characteristic(hull), 2);
     EXPECT_TRUE(every_vertex_inside_every_face_plane(hull));
@@ -141,8 +141,8 @@ TEST(ConvexHull, CommutesWithRigidMotions) {
   std::mt19937_64 engine(11);
   for (int trial = 0; trial < 20; ++trial) {
     SCOPED_TRACE(trial);
-    const std::vector<Vec3q> points = testkit::random_shell_points(engine, 30, 8);
-    const RigidMotion motion = testkit::random_rigid_motion(engine);
+    const std::vector<Vec3q> points = random_shell_points(engine, 30, 8);
+    const RigidMotion motion = random_rigid_motion(engine);
     std::vector<Vec3q> moved_points;
     for (const Vec3q& p : points) moved_points.push_back(apply(motion, p));
     EXPECT_EQ(face_point_sets(convex_hull_polyhedron(moved_points)),
@@ -151,14 +151,14 @@ TEST(ConvexHull, CommutesWithRigidMotions) {
 }
 
 TEST(RandomConvexPolyhedron, SameSeedSameObject) {
-  EXPECT_EQ(testkit::random_convex_polyhedron(5, 30).vertices, testkit::random_convex_polyhedron(5, 30).vertices);
-  EXPECT_NE(testkit::random_convex_polyhedron(5, 30).vertices, testkit::random_convex_polyhedron(6, 30).vertices);
+  EXPECT_EQ(random_convex_polyhedron(5, 30).vertices, random_convex_polyhedron(5, 30).vertices);
+  EXPECT_NE(random_convex_polyhedron(5, 30).vertices, random_convex_polyhedron(6, 30).vertices);
 }
 
 TEST(RandomConvexPolyhedron, UniformIntegerCoversItsRangeOnly) {
   std::mt19937_64 engine(3);
   std::set<std::int64_t> seen;
-  for (int i = 0; i < 2000; ++i) seen.insert(testkit::uniform_integer(engine, -3, 4));
+  for (int i = 0; i < 2000; ++i) seen.insert(uniform_integer(engine, -3, 4));
   EXPECT_EQ(seen, (std::set<std::int64_t>{-3, -2, -1, 0, 1, 2, 3, 4}));
 }
 
@@ -183,7 +183,7 @@ TEST(MovedPolyhedron, KeepsFacesVolumeAndRotatesNormals) {
   for (const auto& object : objects::bundled_objects()) {
     if (object.polyhedron.faces.size() > 100) continue;  // the large hulls add time, not coverage
     SCOPED_TRACE(object.file);
-    expect_moved_consistently(object.polyhedron, testkit::random_rigid_motion(engine));
+    expect_moved_consistently(object.polyhedron, random_rigid_motion(engine));
   }
 }
 

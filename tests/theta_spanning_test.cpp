@@ -5,7 +5,7 @@
 #include "core/input_error.h"
 #include "core/rigid_motion.h"
 #include "core/spanning_margin.h"
-#include "random_polyhedron.h"
+#include "core/random_polyhedron.h"
 #include "spanning_test_support.h"
 
 #include <gtest/gtest.h>
@@ -91,7 +91,7 @@ TEST(ThetaSpanning, ExactBoundaryIsNotSpanning) {
 TEST(ThetaSpanning, ExactBoundaryIsNotSpanningAfterRotations) {
   std::mt19937_64 engine(7);
   for (int trial = 0; trial < 20; ++trial) {
-    Matrix3q r = testkit::random_rotation(engine);
+    Matrix3q r = random_rotation(engine);
     SCOPED_TRACE(trial);
     Quad a = boundary_at_seven_twentyfourths(), b = boundary_at_one_third();
     for (auto& v : a) v = r * v;

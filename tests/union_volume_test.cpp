@@ -7,7 +7,7 @@
 #include "core/make_polyhedron.h"
 #include "core/rigid_motion.h"
 #include "core/union_volume.h"
-#include "tests/random_polyhedron.h"
+#include "core/random_polyhedron.h"
 
 #include <gtest/gtest.h>
 
@@ -222,7 +222,7 @@ TEST(UnionVolume, InvariantUnderRotation) {
   for (const auto& quaternion : std::vector<std::array<long, 4>>{{1, 2, 3, 4}, {2, -1, 1, 5}, {7, 1, -3, 2}})
     motions.push_back({regrasp::quaternion_rotation(quaternion[0], quaternion[1], quaternion[2], quaternion[3]),
                        vq(q(1, 3), q(-5, 7), q(11, 2))});
-  for (int n = 0; n < 3; ++n) motions.push_back(regrasp::testkit::random_rigid_motion(rng));
+  for (int n = 0; n < 3; ++n) motions.push_back(regrasp::random_rigid_motion(rng));
   for (const Polyhedron& p : {tetra345(), tetrahedron(vq(0, 0, 0), vq(7, 1, 2), vq(2, 9, 1), vq(1, 3, 8), "generic")})
   for (const regrasp::RigidMotion& m : motions) {
     const Polyhedron pr = regrasp::moved(p, m);
@@ -314,7 +314,7 @@ std::vector<Polyhedron> test_objects() {
   return {tetra345(), tetrahedron(vq(0, 0, 0), vq(7, 1, 2), vq(2, 9, 1), vq(1, 3, 8), "generic"),
           box(q(1, 10), q(13, 10)), octagonal_prism(),
           regrasp::moved(octagonal_prism(), {regrasp::quaternion_rotation(1, 2, 3, 4), vq(q(100, 3), q(-1, 7), q(5, 11))}),
-          regrasp::testkit::random_convex_polyhedron(5, 23)};
+          regrasp::random_convex_polyhedron(5, 23)};
 }
 
 // Uniform points in the cube of 4x the bounding box about its centre (the paper's sampling region).

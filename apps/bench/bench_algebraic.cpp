@@ -3,11 +3,11 @@
 // of a linear function on the curve of two cones, a cone meeting a face edge, and signs at those points.
 //
 // Surfaces: vertex cones, strips and planes of faces of random-42 (the 42-face hull of seed 4,
-// tests/random_polyhedron.h, coordinates ~1000) at mu = 1/5. Each benchmark cycles through the same 16
+// core/random_polyhedron.h, coordinates ~1000) at mu = 1/5. Each benchmark cycles through the same 16
 // face triples (a, b, c), the first ones in a fixed order whose three vertex cones meet in a real point.
 #include "quadric/algebraic_points.h"
 #include "quadric/boundary_patches.h"
-#include "tests/random_polyhedron.h"
+#include "core/random_polyhedron.h"
 
 #include <benchmark/benchmark.h>
 
@@ -25,7 +25,7 @@ struct Surfaces {
 
 const Surfaces& surfaces() {
   static const Surfaces s = [] {
-    const Polyhedron p = testkit::random_convex_polyhedron(4, 23, 1000);
+    const Polyhedron p = random_convex_polyhedron(4, 23, 1000);
     Surfaces r;
     for (std::size_t f = 0; f < p.faces.size(); ++f) r.pieces.push_back(piece_boundary(p, f, Rational(1, 5), Side::above));
     const int n = static_cast<int>(r.pieces.size());

@@ -1,8 +1,8 @@
 // Combo enumeration time, the paper's range search against brute force, on random convex hulls of
-// about 14, 42, 150 and 400 faces (tests/random_polyhedron.h), mu = 1/5.
+// about 14, 42, 150 and 400 faces (core/random_polyhedron.h), mu = 1/5.
 // Run: build/bench_combos [--benchmark_filter=...]; the table is in papers/enumeration.md.
 #include "core/combos.h"
-#include "tests/random_polyhedron.h"
+#include "core/random_polyhedron.h"
 
 #include <benchmark/benchmark.h>
 
@@ -15,7 +15,7 @@ const std::vector<regrasp::Vec3q>& hull_normals(int faces) {
   static std::map<int, std::vector<regrasp::Vec3q>> cache;
   auto& normals = cache[faces];
   if (normals.empty()) {
-    regrasp::Polyhedron p = regrasp::testkit::random_convex_polyhedron(17, (faces + 4) / 2);
+    regrasp::Polyhedron p = regrasp::random_convex_polyhedron(17, (faces + 4) / 2);
     for (const regrasp::Face& f : p.faces) normals.push_back(f.normal);
   }
   return normals;

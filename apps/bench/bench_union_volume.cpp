@@ -6,7 +6,7 @@
 // cube of 4x the bounding box about its centre (the paper's sampling region).
 #include "core/make_polyhedron.h"
 #include "core/union_volume.h"
-#include "tests/random_polyhedron.h"
+#include "core/random_polyhedron.h"
 
 #include <benchmark/benchmark.h>
 
@@ -62,7 +62,7 @@ Polyhedron prism(int n) {
 
 // 0: bipyramid, 1: prism, 2: the convex hull of 23 random points of a sphere (42 triangles).
 const Polyhedron& object(int which) {
-  static const Polyhedron objects[] = {bipyramid(21), prism(40), testkit::random_convex_polyhedron(5, 23)};
+  static const Polyhedron objects[] = {bipyramid(21), prism(40), random_convex_polyhedron(5, 23)};
   return objects[which];
 }
 

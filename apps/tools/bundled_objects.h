@@ -6,7 +6,7 @@
 #include "core/make_polyhedron.h"
 #include "core/object_properties.h"
 #include "core/write_off.h"
-#include "tests/random_polyhedron.h"
+#include "core/random_polyhedron.h"
 
 #include <algorithm>
 #include <array>
@@ -122,7 +122,7 @@ inline Polyhedron star_prism() {
 
 inline std::string random_hull_how(int points, unsigned seed) {
   return "hull of " + std::to_string(points) + " random integer points with 999² < x² + y² + z² ≤ 1000², seed " +
-         std::to_string(seed) + " (tests/random_polyhedron.h)";
+         std::to_string(seed) + " (core/random_polyhedron.h)";
 }
 
 // The integer points p with a x² + b y² + c z² <= r: hulls of these have polygons of many sizes.
@@ -162,11 +162,11 @@ inline std::vector<BundledObject> bundled_objects() {
        hull(signed_permutations({0, 1, 2}))},
       {"rhombic-dodecahedron.off", "hull of (±1,±1,±1) and the permutations of (±2,0,0) (Catalan solid)", true,
        hull(rhombic_dodecahedron_points())},
-      {"random-20.off", random_hull_how(12, 1), true, testkit::random_convex_polyhedron(1, 12)},
-      {"random-42.off", random_hull_how(23, 4), true, testkit::random_convex_polyhedron(4, 23)},
-      {"random-80.off", random_hull_how(42, 1), true, testkit::random_convex_polyhedron(1, 42)},
-      {"random-160.off", random_hull_how(82, 1), true, testkit::random_convex_polyhedron(1, 82)},
-      {"random-400.off", random_hull_how(202, 1), true, testkit::random_convex_polyhedron(1, 202)},
+      {"random-20.off", random_hull_how(12, 1), true, random_convex_polyhedron(1, 12)},
+      {"random-42.off", random_hull_how(23, 4), true, random_convex_polyhedron(4, 23)},
+      {"random-80.off", random_hull_how(42, 1), true, random_convex_polyhedron(1, 42)},
+      {"random-160.off", random_hull_how(82, 1), true, random_convex_polyhedron(1, 82)},
+      {"random-400.off", random_hull_how(202, 1), true, random_convex_polyhedron(1, 202)},
   };
 }
 

@@ -1,5 +1,5 @@
-// Deterministic random test objects: convex hulls of integer points in a thin spherical shell, and
-// exact random rigid motions. Same seed, same object, on every platform and standard library.
+// Deterministic random objects for the bundled set, tests and benchmarks: convex hulls of integer
+// points in a thin spherical shell, and exact random rigid motions, the same on every platform.
 #pragma once
 
 #include "core/convex_hull.h"
@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-namespace regrasp::testkit {
+namespace regrasp {
 
 // A uniform integer in [lo, hi] by rejection (std::uniform_int_distribution is not portable:
 // each standard library maps the engine's output differently).
@@ -66,4 +66,4 @@ inline RigidMotion random_rigid_motion(std::mt19937_64& engine) {
   return motion;
 }
 
-}  // namespace regrasp::testkit
+}  // namespace regrasp
