@@ -107,7 +107,8 @@ TEST_F(GraphCommand, BadOptionsLeaveNoFile) {
   const char* bad[] = {"--samples abc", "--samples 0",      "--samples -5",       "--samples 1.5",
                        "--method nope", "--method",         "--mu 0",             "--mu x",
                        "--seed -1",     "--seed 1e3",       "--seed 18446744073709551616",
-                       "--region moon", "--region-factor 0", "--region-factor -2", "--threads -1"};
+                       "--region moon", "--region-factor 0", "--region-factor -2", "--threads -1",
+                       "--region guaranteed --region-factor 5"};
   for (const char* options : bad) {
     SCOPED_TRACE(options);
     std::string out = output("bad.json");

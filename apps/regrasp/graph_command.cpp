@@ -27,7 +27,7 @@ struct SamplingCommandOptions {
   std::uint64_t samples = 20000;
   std::string seed = "1";  // text: CLI11 would wrap "-1" and saturate overflows of an unsigned option
   std::string region = "paper";
-  std::string region_factor = "4";
+  std::string region_factor;  // empty: not given (the paper's factor, 4)
 };
 
 struct GraphOptions {
@@ -61,7 +61,9 @@ std::uint64_t parse_seed(const std::string& text) {
 SwitchingGraph run_sampling(GraphInput input) {
   const SamplingCommandOptions& o = input.options.sampling;
   const std::uint64_t seed = parse_seed(o.seed);
-  std::optional<Rational> factor = parse_rational(o.region_factor);
+  if (o.region == "guaranteed" && !o.region_factor.empty())
+    throw InputError("--region-factor: applies to --region paper only (the guaranteed region has no factor)");
+  std::optional<Rational> factor = parse_rational(o.region_factor.empty() ? "4" : o.region_factor);
   if (!factor || *factor <= 0)
     throw InputError("--region-factor: '" + o.region_factor + "' must be a positive rational (such as 4 or 5/2)");
   Box region = o.region == "guaranteed" ? guaranteed_sampling_region(input.polyhedron, input.combos, input.mu)
@@ -155,7 +157,7 @@ void add_graph_command(CLI::App& app) {
       ->capture_default_str();
   sampling->add_option("--region-factor", options->sampling.region_factor,
                        "Scale of the paper's region about the bounding box centre (rational)")
-      ->capture_default_str();
+      ->default_str("4");
 
   CLI::Option_group* faceted = command->add_option_group("faceted", "Options of --method faceted");
   faceted->add_option("--facets", options->facets, "Facets of each friction-cone pyramid")
