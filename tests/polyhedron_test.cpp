@@ -27,8 +27,9 @@ const Facets cube_quads = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3
 const std::vector<Vec3q> cube_internal_normals = {q(0, 0, 1), q(0, 0, -1), q(0, 1, 0),
                                                   q(0, -1, 0), q(1, 0, 0), q(-1, 0, 0)};
 
-// Whether b is a cyclic rotation of a (same polygon, same orientation).
-bool same_cycle(const std::vector<std::size_t>& a, const std::vector<std::size_t>& b) {
+// Whether b is a cyclic rotation of a (same polygon, same orientation), for vertex ids or points.
+template <class T>
+bool same_cycle(const std::vector<T>& a, const std::vector<T>& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t shift = 0; shift < a.size(); ++shift) {
     bool all = true;
@@ -43,16 +44,6 @@ std::vector<Vec3q> points_of(const Polyhedron& p, std::size_t f) {
   std::vector<Vec3q> pts;
   for (std::size_t v : p.faces[f].vertices) pts.push_back(p.vertices[v]);
   return pts;
-}
-
-bool same_point_cycle(const std::vector<Vec3q>& a, const std::vector<Vec3q>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t shift = 0; shift < a.size(); ++shift) {
-    bool all = true;
-    for (std::size_t k = 0; k < a.size() && all; ++k) all = a[k] == b[(k + shift) % b.size()];
-    if (all) return true;
-  }
-  return false;
 }
 
 std::vector<Vec3q> cube_face_points(std::size_t f) {
@@ -158,7 +149,7 @@ TEST(MakePolyhedron, MergeRemovesFaceCentresAndEdgeMidpoints) {
   std::size_t first = 0;
   for (std::size_t f = 0; f < 6; ++f) {
     SCOPED_TRACE(f);
-    EXPECT_TRUE(same_point_cycle(points_of(p, f), cube_face_points(f)));
+    EXPECT_TRUE(same_cycle(points_of(p, f), cube_face_points(f)));
     EXPECT_EQ(p.faces[f].normal, cube_internal_normals[f]);
     const std::size_t count = (f == 0 || f == 2) ? 5 : 4;  // bottom and front have the split edge
     std::vector<std::size_t> expected(count);
