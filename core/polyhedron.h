@@ -27,4 +27,12 @@ inline const Vec3q& face_vertex(const Polyhedron& p, std::size_t f, std::size_t 
   return p.vertices[face.vertices[k % face.vertices.size()]];
 }
 
+// The internal normals of all faces, in face order: what theta-spanning and the combos are about.
+inline std::vector<Vec3q> face_normals(const Polyhedron& p) {
+  std::vector<Vec3q> normals;
+  normals.reserve(p.faces.size());
+  for (const Face& f : p.faces) normals.push_back(f.normal);
+  return normals;
+}
+
 }  // namespace regrasp

@@ -82,12 +82,6 @@ TEST(Combos, RangeTreeEqualsBruteForceOnRandomNormalSets) {
   EXPECT_GT(total, 10000u);  // the comparison is not vacuous
 }
 
-std::vector<Vec3q> face_normals(const Polyhedron& p) {
-  std::vector<Vec3q> normals;
-  for (const Face& f : p.faces) normals.push_back(f.normal);
-  return normals;
-}
-
 // Random convex hulls of 6 to 20 shell points (about 8 to 36 faces), and each moved by an exact
 // random rigid motion (normals rebuilt from the moved vertices): one combo set for all of them.
 TEST(Combos, RangeTreeEqualsBruteForceOnRandomPolyhedra) {

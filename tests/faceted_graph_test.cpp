@@ -40,8 +40,7 @@ std::vector<Combo> quadruples(const Polyhedron& p, std::size_t count) {
 }
 
 std::vector<Combo> combos_of(const Polyhedron& p, const Rational& mu) {
-  std::vector<Vec3q> normals;
-  for (const Face& f : p.faces) normals.push_back(f.normal);
+  const std::vector<Vec3q> normals = face_normals(p);
   return enumerate_combos(normals, mu);
 }
 

@@ -31,8 +31,7 @@ Polyhedron bundled(const std::string& name) {
 }
 
 std::vector<Combo> combos_of(const Polyhedron& p, const Rational& mu) {
-  std::vector<Vec3q> normals;
-  for (const Face& f : p.faces) normals.push_back(f.normal);
+  const std::vector<Vec3q> normals = face_normals(p);
   return enumerate_combos(normals, mu, ComboMethod::brute_force);
 }
 

@@ -14,10 +14,7 @@ namespace {
 const std::vector<regrasp::Vec3q>& hull_normals(int faces) {
   static std::map<int, std::vector<regrasp::Vec3q>> cache;
   auto& normals = cache[faces];
-  if (normals.empty()) {
-    regrasp::Polyhedron p = regrasp::random_convex_polyhedron(17, (faces + 4) / 2);
-    for (const regrasp::Face& f : p.faces) normals.push_back(f.normal);
-  }
+  if (normals.empty()) normals = regrasp::face_normals(regrasp::random_convex_polyhedron(17, (faces + 4) / 2));
   return normals;
 }
 

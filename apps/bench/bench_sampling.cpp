@@ -30,8 +30,7 @@ const Object& object(std::size_t k) {
   if (it != cache.end()) return it->second;
   Object o;
   o.polyhedron = read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + objects[k]);
-  std::vector<Vec3q> normals;
-  for (const Face& f : o.polyhedron.faces) normals.push_back(f.normal);
+  const std::vector<Vec3q> normals = face_normals(o.polyhedron);
   o.combos = enumerate_combos(normals, Rational(1, 5));
   o.region = paper_sampling_region(o.polyhedron);
   return cache.emplace(k, std::move(o)).first->second;

@@ -39,8 +39,7 @@ void explain_no_combo(std::ostream& out, const std::vector<Vec3q>& normals, cons
 void run_combos(const CombosOptions& options) {
   Rational mu = parse_mu(options.mu);
   Polyhedron p = load_object(options.object);
-  std::vector<Vec3q> normals;
-  for (const Face& f : p.faces) normals.push_back(f.normal);
+  const std::vector<Vec3q> normals = face_normals(p);
   auto start = std::chrono::steady_clock::now();
   std::vector<Combo> combos = enumerate_combos(normals, mu, options.method);
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

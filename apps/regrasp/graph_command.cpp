@@ -105,8 +105,7 @@ void run_graph(const GraphOptions& options) {
   Polyhedron polyhedron = load_object(options.object);
   double read_seconds = seconds_since(stage);
   stage = std::chrono::steady_clock::now();
-  std::vector<Vec3q> normals;
-  for (const Face& f : polyhedron.faces) normals.push_back(f.normal);
+  const std::vector<Vec3q> normals = face_normals(polyhedron);
   std::vector<Combo> combos = enumerate_combos(normals, mu);
   double combo_seconds = seconds_since(stage);
   if (combos.empty() && 8 * mu * mu >= 1)

@@ -38,8 +38,7 @@ void run_info(const InfoOptions& options) {
   std::cout << "bounding box: [" << to_string(lo.x) << ", " << to_string(hi.x) << "] x [" << to_string(lo.y)
             << ", " << to_string(hi.y) << "] x [" << to_string(lo.z) << ", " << to_string(hi.z) << "]\n"
             << "geometry hash: " << geometry_hash(p) << '\n';
-  std::vector<Vec3q> normals;
-  for (const Face& f : p.faces) normals.push_back(f.normal);
+  const std::vector<Vec3q> normals = face_normals(p);
   std::cout << "largest mu with a combo: ";
   if (auto bounds = largest_mu_bounds(normals))
     std::cout << "mu* ~ " << std::setprecision(12) << bounds->lo.get_d()

@@ -52,8 +52,7 @@ int main(int argc, char** argv) {
               << "| --- | ---: | ---: | --- | --- | --- | --- | ---: | ---: |\n";
     for (const std::string& name : names) {
       const Polyhedron p = read_polyhedron(directory + "/" + name);
-      std::vector<Vec3q> normals;
-      for (const Face& f : p.faces) normals.push_back(f.normal);
+      const std::vector<Vec3q> normals = face_normals(p);
       const std::vector<Combo> combos = enumerate_combos(normals, *mu);
       const auto start = std::chrono::steady_clock::now();
       const Box guaranteed = guaranteed_sampling_region(p, combos, *mu);

@@ -143,8 +143,7 @@ int main(int argc, char** argv) {
     std::array<ObjectRuns, 4> runs;
     for (std::size_t o = 0; o < 4; ++o) {
       const Polyhedron p = read_polyhedron(directory + "/" + kObjects[o]);
-      std::vector<Vec3q> normals;
-      for (const Face& f : p.faces) normals.push_back(f.normal);
+      const std::vector<Vec3q> normals = face_normals(p);
       auto start = std::chrono::steady_clock::now();
       const std::vector<Combo> combos = enumerate_combos(normals, *mu);
       ObjectRuns& r = runs[o];
