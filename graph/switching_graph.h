@@ -5,6 +5,7 @@
 #include "core/combos.h"
 #include "core/rational.h"
 #include "core/vec3.h"
+#include "quadric/algebraic_point_data.h"
 
 #include <boost/graph/adjacency_list.hpp>
 
@@ -43,16 +44,46 @@ struct MethodInfo {
   friend bool operator==(const MethodInfo&, const MethodInfo&) = default;
 };
 
+// What proves the status of one convex piece of a cell or link (SPEC §3), written with --certificates.
+// `sides` has one '+' (P+, above) or '-' (P-, below) per face of the cell or link, in face order.
+// interior: `point` strictly inside every factor. empty: `dual` (one w per face) with sigma < 0.
+// touching: a witness in every factor (`point`, or `algebraic_point` when irrational) and a proof of no
+// interior: `dual` with sigma = 0, or `tangency` (two factor indices whose boundary surfaces touch at
+// algebraic_point with opposite normals). `path` is "fast" or "algebraic" (what decided it).
+struct PieceCertificate {
+  std::string sides;
+  CellStatus status = CellStatus::empty;
+  std::optional<Vec3q> point;
+  std::optional<AlgebraicPointData> algebraic_point;
+  std::vector<Vec3q> dual;
+  std::optional<std::array<std::size_t, 2>> tangency;
+  std::string path;
+  friend bool operator==(const PieceCertificate&, const PieceCertificate&) = default;
+};
+
+// The exact shape of a focus cell (--geometry): the points where three boundary patches of the cell
+// meet, and its axis-aligned bounding box as 30-decimal bounds rounded outwards (a true enclosure).
+struct CellGeometry {
+  std::vector<AlgebraicPointData> vertices;
+  std::array<std::string, 3> box_min, box_max;
+  friend bool operator==(const CellGeometry&, const CellGeometry&) = default;
+};
+
+// Certificates, when listed: an interior cell or link needs only its witness; an empty one lists all
+// its pieces (16 or 32), each empty; a touching one lists all its pieces, one of them non-empty.
 struct Cell {
   CellStatus status = CellStatus::interior;
   std::optional<Vec3q> witness;             // interior: strictly inside all four union volumes
   std::optional<std::size_t> components;    // connected components; unknown for sampling
+  std::vector<PieceCertificate> pieces;     // --certificates
+  std::optional<CellGeometry> geometry;     // --geometry
   friend bool operator==(const Cell&, const Cell&) = default;
 };
 
 struct Link {
   CellStatus status = CellStatus::interior;
   std::optional<Vec3q> witness;             // interior: strictly inside all five union volumes
+  std::vector<PieceCertificate> pieces;     // --certificates
   friend bool operator==(const Link&, const Link&) = default;
 };
 

@@ -1,0 +1,26 @@
+// An algebraic point as plain data a checker can re-verify with rational polynomial arithmetic:
+// x_k = numerators[k](α) / denominator(α), α the only root of `polynomial` in the open interval (lower, upper).
+#pragma once
+//
+// Polynomials are integer coefficient lists, lowest degree first; `polynomial` is square-free, has no
+// root at lower or upper and exactly one in between; denominator(α) ≠ 0. `decimals` are for people:
+// each coordinate to 30 decimals, within 10^-30 of the true value. Produced by AlgebraicPoint::data().
+
+#include "core/rational.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace regrasp {
+
+struct AlgebraicPointData {
+  std::vector<Integer> polynomial;
+  Rational lower, upper;
+  std::array<std::vector<Integer>, 3> numerators;
+  std::vector<Integer> denominator;
+  std::array<std::string, 3> decimals;
+  friend bool operator==(const AlgebraicPointData&, const AlgebraicPointData&) = default;
+};
+
+}  // namespace regrasp
