@@ -61,14 +61,6 @@ struct PieceCertificate {
   friend bool operator==(const PieceCertificate&, const PieceCertificate&) = default;
 };
 
-// The exact shape of a focus cell (--geometry): the points where three boundary patches of the cell
-// meet, and its axis-aligned bounding box as 30-decimal bounds rounded outwards (a true enclosure).
-struct CellGeometry {
-  std::vector<AlgebraicPointData> vertices;
-  std::array<std::string, 3> box_min, box_max;
-  friend bool operator==(const CellGeometry&, const CellGeometry&) = default;
-};
-
 // Certificates, when listed: an interior cell or link needs only its witness; an empty one lists all
 // its pieces (16 or 32), each empty; a touching one lists all its pieces, one of them non-empty.
 struct Cell {

@@ -1,8 +1,9 @@
-// An algebraic point as plain data a checker can re-verify with rational polynomial arithmetic:
-// x_k = numerators[k](α) / denominator(α), α the only root of `polynomial` in the open interval (lower, upper).
+// Exact points and shapes as plain data a checker can re-verify with rational polynomial arithmetic:
+// an algebraic point, and the geometry of a focus cell (its vertices and bounding box).
 #pragma once
 //
-// Polynomials are integer coefficient lists, lowest degree first; `polynomial` is square-free, has no
+// AlgebraicPointData: x_k = numerators[k](α) / denominator(α), α the only root of `polynomial` in the
+// open interval (lower, upper). Polynomials are integer coefficient lists, lowest degree first; `polynomial` is square-free, has no
 // root at lower or upper and exactly one in between; denominator(α) ≠ 0. `decimals` are for people:
 // each coordinate to 30 decimals, within 10^-30 of the true value. Produced by AlgebraicPoint::data().
 
@@ -21,6 +22,14 @@ struct AlgebraicPointData {
   std::vector<Integer> denominator;
   std::array<std::string, 3> decimals;
   friend bool operator==(const AlgebraicPointData&, const AlgebraicPointData&) = default;
+};
+
+// The exact shape of a focus cell (--geometry): the points where three boundary patches of the cell
+// meet, and its axis-aligned bounding box as 30-decimal bounds rounded outwards (a true enclosure).
+struct CellGeometry {
+  std::vector<AlgebraicPointData> vertices;
+  std::array<std::string, 3> box_min, box_max;
+  friend bool operator==(const CellGeometry&, const CellGeometry&) = default;
 };
 
 }  // namespace regrasp
