@@ -25,6 +25,48 @@ json witness_json(const std::optional<Vec3q>& w) {
   return json::array({to_string(w->x), to_string(w->y), to_string(w->z)});
 }
 
+json integers_json(const std::vector<Integer>& coefficients) {
+  json a = json::array();
+  for (const Integer& c : coefficients) a.push_back(c.get_str());
+  return a;
+}
+
+json algebraic_point_json(const AlgebraicPointData& p) {
+  return {{"polynomial", integers_json(p.polynomial)},
+          {"lower", to_string(p.lower)},
+          {"upper", to_string(p.upper)},
+          {"numerators", json::array({integers_json(p.numerators[0]), integers_json(p.numerators[1]),
+                                      integers_json(p.numerators[2])})},
+          {"denominator", integers_json(p.denominator)},
+          {"decimals", p.decimals}};
+}
+
+// Only what the piece carries: absent optionals and empty lists leave their keys out.
+json piece_json(const PieceCertificate& piece) {
+  json j = {{"sides", piece.sides}, {"status", to_string(piece.status)}};
+  if (piece.point) j["point"] = witness_json(piece.point);
+  if (piece.algebraic_point) j["algebraic_point"] = algebraic_point_json(*piece.algebraic_point);
+  if (!piece.dual.empty()) {
+    json& dual = j["dual"] = json::array();
+    for (const Vec3q& w : piece.dual) dual.push_back(witness_json(w));
+  }
+  if (piece.tangency) j["tangency"] = json::array({(*piece.tangency)[0], (*piece.tangency)[1]});
+  if (!piece.path.empty()) j["path"] = piece.path;
+  return j;
+}
+
+json pieces_json(const std::vector<PieceCertificate>& pieces) {
+  json a = json::array();
+  for (const PieceCertificate& piece : pieces) a.push_back(piece_json(piece));
+  return a;
+}
+
+json geometry_json(const CellGeometry& geometry) {
+  json vertices = json::array();
+  for (const AlgebraicPointData& v : geometry.vertices) vertices.push_back(algebraic_point_json(v));
+  return {{"vertices", vertices}, {"box_min", geometry.box_min}, {"box_max", geometry.box_max}};
+}
+
 json parameter_json(const MethodParameter& p) {
   return std::visit([](const auto& value) { return json(value); }, p);
 }
@@ -42,16 +84,22 @@ json document(const SwitchingGraph& g) {
   json& cells = doc["cells"] = json::array();
   for (const auto& [combo, cell] : g.cells) {
     json components = cell.components ? json(*cell.components) : json(nullptr);
-    cells.push_back({{"faces", combo_json(combo)},
-                     {"status", to_string(cell.status)},
-                     {"components", components},
-                     {"witness", witness_json(cell.witness)}});
+    json c = {{"faces", combo_json(combo)},
+              {"status", to_string(cell.status)},
+              {"components", components},
+              {"witness", witness_json(cell.witness)}};
+    if (!cell.pieces.empty()) c["pieces"] = pieces_json(cell.pieces);
+    if (cell.geometry) c["geometry"] = geometry_json(*cell.geometry);
+    cells.push_back(std::move(c));
   }
   json& links = doc["links"] = json::array();
-  for (const auto& [key, link] : g.links)
-    links.push_back({{"cells", json::array({combo_json(key.first), combo_json(key.second)})},
-                     {"status", to_string(link.status)},
-                     {"witness", witness_json(link.witness)}});
+  for (const auto& [key, link] : g.links) {
+    json l = {{"cells", json::array({combo_json(key.first), combo_json(key.second)})},
+              {"status", to_string(link.status)},
+              {"witness", witness_json(link.witness)}};
+    if (!link.pieces.empty()) l["pieces"] = pieces_json(link.pieces);
+    links.push_back(std::move(l));
+  }
   doc["stats"] = json(g.stats);
   doc["timing"] = json(g.timing);
   return doc;
@@ -157,6 +205,129 @@ class Reader {
     return *s;
   }
 
+  // A decimal integer string: an optional '-' and digits, nothing else (no "+1", "1.0" or "2/2").
+  Integer integer(const json& v, const std::string& where) const {
+    std::string t = text(v, where);
+    std::size_t digits = !t.empty() && t[0] == '-' ? 1 : 0;
+    if (t.size() == digits || !std::all_of(t.begin() + static_cast<std::ptrdiff_t>(digits), t.end(),
+                                            [](char c) { return c >= '0' && c <= '9'; }))
+      fail(where, "'" + t + "' is not a decimal integer");
+    return Integer(t, 10);
+  }
+
+  // A polynomial: integer coefficients, lowest degree first ([] is the zero polynomial).
+  std::vector<Integer> coefficients(const json& parent, const char* key, const std::string& where) const {
+    const json& v = array(parent, key, where);
+    std::vector<Integer> out;
+    for (std::size_t i = 0; i < v.size(); ++i) out.push_back(integer(v[i], index(path(where, key), i)));
+    return out;
+  }
+
+  // Three strings that are exact decimal or rational text (approximations for people and bounds).
+  std::array<std::string, 3> decimal_triple(const json& parent, const char* key, const std::string& where) const {
+    const json& v = array(parent, key, where);
+    std::string here = path(where, key);
+    if (v.size() != 3) fail(here, "expected three decimal strings");
+    std::array<std::string, 3> out;
+    for (std::size_t k = 0; k < 3; ++k) {
+      out[k] = text(v[k], index(here, k));
+      if (!parse_rational(out[k])) fail(index(here, k), "'" + out[k] + "' is not a decimal number");
+    }
+    return out;
+  }
+
+  AlgebraicPointData algebraic_point(const json& v, const std::string& where) const {
+    if (!v.is_object()) fail(where, "expected an object");
+    AlgebraicPointData p;
+    p.polynomial = coefficients(v, "polynomial", where);
+    if (p.polynomial.size() < 2 || p.polynomial.back() == 0)
+      fail(path(where, "polynomial"), "expected degree at least 1 and a non-zero leading coefficient");
+    p.lower = rational(member(v, "lower", where), path(where, "lower"));
+    p.upper = rational(member(v, "upper", where), path(where, "upper"));
+    const json& numerators = array(v, "numerators", where);
+    if (numerators.size() != 3) fail(path(where, "numerators"), "expected three polynomials");
+    for (std::size_t k = 0; k < 3; ++k) {
+      std::string here = index(path(where, "numerators"), k);
+      if (!numerators[k].is_array()) fail(here, "expected an array");
+      for (std::size_t i = 0; i < numerators[k].size(); ++i)
+        p.numerators[k].push_back(integer(numerators[k][i], index(here, i)));
+    }
+    p.denominator = coefficients(v, "denominator", where);
+    if (p.denominator.empty()) fail(path(where, "denominator"), "expected at least one coefficient");
+    p.decimals = decimal_triple(v, "decimals", where);
+    return p;
+  }
+
+  // The certificates of one cell or link: `faces` factors per piece, each sign pattern at most once.
+  std::vector<PieceCertificate> pieces(const json& parent, std::size_t faces, const std::string& where) const {
+    std::vector<PieceCertificate> out;
+    if (!parent.contains("pieces")) return out;
+    const json& v = array(parent, "pieces", where);
+    std::string here = path(where, "pieces");
+    if (v.empty()) fail(here, "an empty list is written as no key");
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < v.size(); ++i) out.push_back(piece(v[i], faces, index(here, i), seen));
+    return out;
+  }
+
+  PieceCertificate piece(const json& v, std::size_t faces, const std::string& where,
+                         std::set<std::string>& seen) const {
+    if (!v.is_object()) fail(where, "expected an object");
+    PieceCertificate p;
+    p.sides = text(member(v, "sides", where), path(where, "sides"));
+    if (p.sides.size() != faces ||
+        !std::all_of(p.sides.begin(), p.sides.end(), [](char c) { return c == '+' || c == '-'; }))
+      fail(path(where, "sides"), "'" + p.sides + "' is not " + std::to_string(faces) + " signs '+' or '-'");
+    if (!seen.insert(p.sides).second) fail(path(where, "sides"), "the piece " + p.sides + " appears twice");
+    p.status = status(member(v, "status", where), path(where, "status"));
+    if (v.contains("point")) {
+      p.point = witness(v["point"], path(where, "point"));
+      if (!p.point) fail(path(where, "point"), "expected an array of three rational strings");
+    }
+    if (v.contains("algebraic_point")) p.algebraic_point = algebraic_point(v["algebraic_point"], path(where, "algebraic_point"));
+    if (v.contains("dual")) {
+      const json& dual = array(v, "dual", where);
+      std::string here = path(where, "dual");
+      if (dual.size() != faces) fail(here, "expected one vector per face (" + std::to_string(faces) + ")");
+      for (std::size_t i = 0; i < dual.size(); ++i) {
+        std::optional<Vec3q> w = witness(dual[i], index(here, i));
+        if (!w) fail(index(here, i), "expected an array of three rational strings");
+        p.dual.push_back(*w);
+      }
+    }
+    if (v.contains("tangency")) {
+      const json& t = v["tangency"];
+      std::string here = path(where, "tangency");
+      if (!t.is_array() || t.size() != 2) fail(here, "expected two factor indices");
+      std::array<std::size_t, 2> factors{};
+      for (std::size_t k = 0; k < 2; ++k) {
+        std::uint64_t f = count(t[k], index(here, k));
+        if (f >= faces) fail(index(here, k), "factor " + std::to_string(f) + " out of range (the piece has " +
+                                                 std::to_string(faces) + ")");
+        factors[k] = static_cast<std::size_t>(f);
+      }
+      if (factors[0] == factors[1]) fail(here, "the two factors must differ");
+      p.tangency = factors;
+    }
+    if (v.contains("path")) {
+      p.path = text(v["path"], path(where, "path"));
+      if (p.path != "fast" && p.path != "algebraic")
+        fail(path(where, "path"), "unknown path '" + p.path + "' (expected fast or algebraic)");
+    }
+    return p;
+  }
+
+  CellGeometry geometry(const json& v, const std::string& where) const {
+    if (!v.is_object()) fail(where, "expected an object");
+    CellGeometry g;
+    const json& vertices = array(v, "vertices", where);
+    for (std::size_t i = 0; i < vertices.size(); ++i)
+      g.vertices.push_back(algebraic_point(vertices[i], index(path(where, "vertices"), i)));
+    g.box_min = decimal_triple(v, "box_min", where);
+    g.box_max = decimal_triple(v, "box_max", where);
+    return g;
+  }
+
   MethodParameter parameter(const json& v, const std::string& where) const {
     if (v.is_number_unsigned()) return v.get<std::uint64_t>();
     if (v.is_string()) return v.get<std::string>();
@@ -221,6 +392,8 @@ class Reader {
       const json& components = member(e, "components", where);
       if (!components.is_null()) cell.components = count(components, where + ".components");
       cell.witness = witness(member(e, "witness", where), where + ".witness");
+      cell.pieces = pieces(e, 4, where);
+      if (e.contains("geometry")) cell.geometry = geometry(e["geometry"], where + ".geometry");
       if (!g.cells.emplace(c, std::move(cell)).second) fail(where, "the cell appears twice");
     }
 
@@ -238,6 +411,7 @@ class Reader {
       Link link;
       link.status = status(member(e, "status", where), where + ".status");
       link.witness = witness(member(e, "witness", where), where + ".witness");
+      link.pieces = pieces(e, 5, where);
       if (!g.links.emplace(make_link_key(a, b), std::move(link)).second) fail(where, "the link appears twice");
     }
 
