@@ -10,5 +10,7 @@ void add_info_command(CLI::App& app);
 void add_combos_command(CLI::App& app);
 // regrasp graph OBJECT --method sampling ... -o graph.json (graph_command.cpp)
 void add_graph_command(CLI::App& app);
+// regrasp compare REF.json OTHER.json... [--report DIR] (compare_command.cpp)
+void add_compare_command(CLI::App& app);
 
 }  // namespace regrasp::cli
