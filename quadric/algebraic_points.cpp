@@ -489,8 +489,168 @@ std::vector<AlgebraicPoint> intersect(const Quadric& q, const Vec3q& p, const Ve
   return out;
 }
 
+bool share_component(const Quadric& q1, const Quadric& q2) {
+  // In generic coordinates with constant z-leading coefficients, Res_z ≡ 0 iff a common factor.
+  for (const Shear& shear : kShears) {
+    const Quadric t1 = transformed(q1, shear.matrix()), t2 = transformed(q2, shear.matrix());
+    if (!monic_in_z(t1) || !monic_in_z(t2)) continue;
+    return CGAL::is_zero(CGAL::Polynomial_traits_d<Poly3>::Resultant()(to_poly3(t1), to_poly3(t2)));
+  }
+  throw std::logic_error("share_component: no shear with constant z-leading coefficients");
+}
+
 std::vector<AlgebraicPoint> critical_points(const Vec3q& c, const Quadric& q1, const Quadric& q2) {
   return intersect(q1, q2, critical_quadric(c, q1, q2));
+}
+
+
+// ---- Values of linear forms, rationality, plain data --------------------------------------------------
+
+namespace {
+
+Rational to_rational(const CGAL::Gmpq& q) { return Rational(q.mpq()); }
+
+Rational value_at(const Poly1& f, const Rational& t) {
+  Rational v = 0;
+  for (int k = f.degree(); k >= 0; --k) v = v * t + Rational(Integer(f[k].mpz()));
+  return v;
+}
+
+// The value v = L(α)/D(α) of a point's linear form as an algebraic real of its own: a root of
+// V(t) = Res_α(m'(α), t·D(α) − L(α)), m' = m / gcd(m, D) (α stays a root of m' since D(α) ≠ 0, and no
+// root of m' is one of D, so V ≢ 0), picked out by refining an MPFI enclosure of v until it meets the
+// isolating interval of exactly one root of V.
+Real value_real(const AlgebraicPoint::Rep& rep, const Poly1& L) {
+  using PT1 = CGAL::Polynomial_traits_d<Poly1>;
+  using PT2 = CGAL::Polynomial_traits_d<Poly2>;
+  const Poly1& m = rep.modulus->polynomial();
+  const Poly1 g = PT1::Gcd_up_to_constant_factor()(m, rep.denominator);
+  const Poly1 reduced = CGAL::integral_division(m, g);
+  std::vector<Poly1> mc, gc;
+  for (int k = 0; k <= reduced.degree(); ++k) mc.push_back(Poly1(reduced[k]));
+  const int d = std::max(rep.denominator.degree(), L.degree());
+  for (int k = 0; k <= d; ++k) {
+    const Z dk = k <= rep.denominator.degree() ? rep.denominator[k] : Z(0);
+    const Z lk = k <= L.degree() ? L[k] : Z(0);
+    gc.push_back(Poly1(-lk, dk));
+  }
+  const Poly1 V = PT1::Make_square_free()(PT2::Resultant()(Poly2(mc.begin(), mc.end()), Poly2(gc.begin(), gc.end())));
+  const std::vector<Real> roots = real_roots(V);
+  for (int bits = 64;; bits *= 2) {
+    Interval t(bits + 64), num(bits + 64), den(bits + 64);
+    enclose_root(rep.alpha, bits, t);
+    evaluate(rep.denominator, t, den);
+    if (mpfi_has_zero(den.get())) continue;
+    evaluate(L, t, num);
+    mpfi_div(num.get(), num.get(), den.get());
+    const Rational lo = num.left(), hi = num.right();
+    const Real* hit = nullptr;
+    int hits = 0;
+    for (const Real& r : roots) {
+      const auto [rl, rh] = AK().approximate_absolute_1_object()(r, bits);
+      if (to_rational(rh) >= lo && to_rational(rl) <= hi) {
+        hit = &r;
+        ++hits;
+      }
+    }
+    if (hits == 1) return *hit;
+  }
+}
+
+// L = Σ K c_i N_i with K > 0 making K c integer: the numerator of K (c·x).
+Poly1 linear_numerator(const AlgebraicPoint::Rep& rep, const Vec3q& c) {
+  const Rational cs[3] = {c.x, c.y, c.z};
+  const Integer K = common_denominator(std::vector<Rational>{c.x, c.y, c.z});
+  Poly1 L(0);
+  for (int i = 0; i < 3; ++i) L += Poly1(to_gmpz(Rational(cs[i] * K).get_num())) * rep.numerator[i];
+  return L;
+}
+
+}  // namespace
+
+int AlgebraicPoint::compare_along(const Vec3q& c, const AlgebraicPoint& other) const {
+  // Cheap first: disjoint enclosures of the two values decide.
+  for (int digits : {20, 60}) {
+    const auto a = enclosure(digits), b = other.enclosure(digits);
+    Rational alo = 0, ahi = 0, blo = 0, bhi = 0;
+    const Rational cs[3] = {c.x, c.y, c.z};
+    for (int i = 0; i < 3; ++i) {
+      const bool pos = sgn(cs[i]) >= 0;
+      alo += cs[i] * (pos ? a[i].lower : a[i].upper);
+      ahi += cs[i] * (pos ? a[i].upper : a[i].lower);
+      blo += cs[i] * (pos ? b[i].lower : b[i].upper);
+      bhi += cs[i] * (pos ? b[i].upper : b[i].lower);
+    }
+    if (ahi < blo) return -1;
+    if (bhi < alo) return 1;
+  }
+  const Real va = value_real(*rep_, linear_numerator(*rep_, c));
+  const Real vb = value_real(*other.rep_, linear_numerator(*other.rep_, c));
+  return static_cast<int>(AK().compare_1_object()(va, vb));
+}
+
+std::optional<Vec3q> AlgebraicPoint::rational() const {
+  // A rational root p/q of the integer polynomial V of a coordinate has q | lc(V): round a fine enclosure
+  // to that denominator and test the candidate exactly at α.
+  Vec3q x;
+  Rational* out[3] = {&x.x, &x.y, &x.z};
+  for (int i = 0; i < 3; ++i) {
+    const Real v = value_real(*rep_, rep_->numerator[i]);
+    if (v.is_rational()) {
+      *out[i] = to_rational(v.rational());
+    } else {
+      const Poly1& V = v.polynomial();
+      const Rational lc(Integer(abs(V.lcoeff()).mpz()));
+      const int bits = static_cast<int>(mpz_sizeinbase(V.lcoeff().mpz(), 2)) + 8;
+      const auto [lo, hi] = AK().approximate_absolute_1_object()(v, bits);
+      const Rational scaled = (to_rational(lo) + to_rational(hi)) / 2 * lc + Rational(1, 2);
+      Integer n;
+      mpz_fdiv_q(n.get_mpz_t(), scaled.get_num_mpz_t(), scaled.get_den_mpz_t());
+      *out[i] = Rational(n) / lc;
+      out[i]->canonicalize();
+    }
+    // Exact: den·N_i − num·D vanishes at α.
+    const Poly1 test = Poly1(to_gmpz(out[i]->get_den())) * rep_->numerator[i] - Poly1(to_gmpz(out[i]->get_num())) * rep_->denominator;
+    if (!rep_->modulus->is_zero_at(test, rep_->alpha)) return std::nullopt;
+  }
+  return x;
+}
+
+AlgebraicPointData AlgebraicPoint::data() const {
+  AlgebraicPointData out;
+  out.decimals = decimals(30);
+  auto integers = [](const Poly1& f) {
+    std::vector<Integer> c;
+    for (int k = 0; k <= f.degree(); ++k) c.push_back(Integer(f[k].mpz()));
+    return c;
+  };
+  if (const auto x = rational()) {
+    // x_i = (L x_i)(α) / L for the root α = 0 of t in (-1, 1).
+    const Integer L = common_denominator(std::vector<Rational>{x->x, x->y, x->z});
+    out.polynomial = {Integer(0), Integer(1)};
+    out.lower = -1;
+    out.upper = 1;
+    const Rational xs[3] = {x->x, x->y, x->z};
+    for (int i = 0; i < 3; ++i) out.numerators[i] = {Rational(xs[i] * L).get_num()};
+    out.denominator = {L};
+    return out;
+  }
+  const Poly1& m = rep_->modulus->polynomial();
+  // An interval with rational ends holding α and no other root of m, m non-zero at both ends.
+  for (int bits = 32;; bits *= 2) {
+    const auto [lo, hi] = AK().approximate_absolute_1_object()(rep_->alpha, bits);
+    if (!(lo < hi)) continue;
+    std::vector<Real> inside;
+    AK().solve_1_object()(m, true, lo, hi, std::back_inserter(inside));
+    if (inside.size() != 1 || sgn(value_at(m, to_rational(lo))) == 0 || sgn(value_at(m, to_rational(hi))) == 0) continue;
+    out.lower = to_rational(lo);
+    out.upper = to_rational(hi);
+    break;
+  }
+  out.polynomial = integers(m);
+  for (int i = 0; i < 3; ++i) out.numerators[i] = integers(rep_->numerator[i]);
+  out.denominator = integers(rep_->denominator);
+  return out;
 }
 
 }  // namespace regrasp

@@ -11,6 +11,7 @@
 
 #include "core/rational.h"
 #include "core/vec3.h"
+#include "quadric/algebraic_point_data.h"
 #include "quadric/quadric.h"
 
 #include <array>
@@ -38,6 +39,10 @@ class AlgebraicPoint {
   std::optional<Vec3q> rational() const;
   // Degree of the square-free polynomial whose root α parametrises the point.
   int degree() const;
+  // The point as plain data a checker re-verifies (AlgebraicPointData), with 30 decimals.
+  AlgebraicPointData data() const;
+  // sign(c·this − c·other), exact, also for points of different solves.
+  int compare_along(const Vec3q& c, const AlgebraicPoint& other) const;
 
   struct Rep;
   explicit AlgebraicPoint(std::shared_ptr<const Rep> rep);
@@ -59,6 +64,9 @@ std::vector<AlgebraicPoint> intersect(const Quadric& q1, const Quadric& q2, cons
 // Every real point of {q = 0} on the line p + t d (d ≠ 0). At most 2. Throws PositiveDimensional when
 // the line lies on the surface.
 std::vector<AlgebraicPoint> intersect(const Quadric& q, const Vec3q& p, const Vec3q& d);
+
+// q1 and q2 share a surface component (a common plane of plane pairs, or equal up to a factor).
+bool share_component(const Quadric& q1, const Quadric& q2);
 
 // Points of {q1 = q2 = 0} where det(c, ∇q1, ∇q2) = 0: the critical points of c·x on that curve, and its
 // singular and tangency points. At most 8. Throws PositiveDimensional as intersect does.

@@ -1,0 +1,810 @@
+// The complete algebraic decision of a convex piece (papers/exact-method.md §2, §6): a generic rational
+// direction, the candidate points C0–C4 with §4's exclusions, exact location in every factor, then an
+// interior witness or a proof that there is none. Plain GMP here; CGAL stays in algebraic_points.cpp.
+#include "quadric/algebraic_decision.h"
+
+#include "quadric/algebraic_points.h"
+#include "quadric/boundary_patches.h"
+#include "quadric/certificate_search.h"
+#include "quadric/faceted_pyramid.h"
+#include "quadric/faceted_volume.h"
+
+#include <algorithm>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace regrasp {
+namespace {
+
+constexpr std::size_t kSides = 2;
+std::size_t side_index(Side s) { return s == Side::above ? 0 : 1; }
+
+// ---- Candidates and their location ---------------------------------------------------------------------
+
+// A candidate point: rational (corners, a rational line meeting a plane) or algebraic.
+struct Candidate {
+  std::optional<Vec3q> rational;
+  std::optional<AlgebraicPoint> algebraic;
+
+  int sign(const Quadric& q) const { return rational ? sign_at(q, *rational) : algebraic->sign(q); }
+  // Exact sign of c·this − c·other.
+  int compare_along(const Vec3q& c, const Candidate& other) const {
+    if (rational && other.rational) return sgn(dot(c, *rational) - dot(c, *other.rational));
+    if (rational) return -other.algebraic->sign(affine(c, *rational));
+    if (other.rational) return algebraic->sign(affine(c, *other.rational));
+    return algebraic->compare_along(c, *other.algebraic);
+  }
+  // The coordinates to `digits` decimals (midpoints of enclosures).
+  Vec3q approximation(int digits) const {
+    if (rational) return *rational;
+    const auto box = algebraic->enclosure(digits);
+    return {(box[0].lower + box[0].upper) / 2, (box[1].lower + box[1].upper) / 2, (box[2].lower + box[2].upper) / 2};
+  }
+};
+
+Candidate rational_candidate(const Vec3q& x) { return {x, std::nullopt}; }
+// Degree-1 points are rational; others are tested for rationality only when chosen as a witness.
+Candidate algebraic_candidate(AlgebraicPoint p) {
+  if (p.degree() == 1)
+    if (auto x = p.rational()) return {*x, std::nullopt};
+  return {std::nullopt, std::move(p)};
+}
+
+// ---- Halfspaces for the pruning LPs --------------------------------------------------------------------
+
+// ℓ ≥ 0 for an affine quadric ℓ(x) = b·x + c, b ≠ 0, as a primitive-normal half-space.
+std::optional<HalfSpace> halfspace(const Quadric& l) {
+  if (sgn(l.b.x) == 0 && sgn(l.b.y) == 0 && sgn(l.b.z) == 0) return std::nullopt;
+  const Vec3q p = primitive_vector(l.b);
+  const Rational lambda = dot(l.b, p) / dot(p, p);  // b = λ p, λ > 0
+  return HalfSpace{p, -l.c / lambda};
+}
+
+// A convex region containing a patch or curve: its affine bounds, and its affine surfaces as equalities.
+using Region = std::vector<HalfSpace>;
+
+void add_bound(Region& r, const Quadric& l) {
+  if (auto h = halfspace(l)) r.push_back(*h);
+}
+void add_equality(Region& r, const Quadric& l) {
+  add_bound(r, l);
+  add_bound(r, Rational(-1) * l);
+}
+
+Region patch_region(const Patch& patch) {
+  Region r;
+  for (const Quadric& l : patch.bounds) add_bound(r, l);
+  if (patch.surface.is_affine()) add_equality(r, patch.surface);
+  return r;
+}
+
+Region curve_region(const BoundaryCurve& curve) {
+  Region r;
+  for (const Quadric& l : curve.bounds) add_bound(r, l);
+  for (const Quadric& s : curve.surfaces)
+    if (s.is_affine()) add_equality(r, s);
+  return r;
+}
+
+// ---- Surfaces of a piece, deduplicated -----------------------------------------------------------------
+
+// Q scaled so that its first non-zero coefficient is 1: equal for Q and every non-zero multiple.
+Quadric normalised(const Quadric& q) {
+  std::vector<const Rational*> c;
+  for (const auto& row : q.A)
+    for (const Rational& a : row) c.push_back(&a);
+  for (const Rational* b : {&q.b.x, &q.b.y, &q.b.z, &q.c}) c.push_back(b);
+  for (const Rational* a : c)
+    if (sgn(*a) != 0) return Rational(1) / *a * q;
+  return q;
+}
+
+struct Surface {
+  Quadric q;
+  std::size_t face;              // surfaces of one face are never combined with each other
+  std::vector<Region> regions;   // one per patch carried (both sides of a face listed twice)
+};
+
+bool contains_line(const Quadric& q, const Vec3q& p, const Vec3q& d) {
+  const auto c = restrict_to_line(q, p, d);
+  return sgn(c[0]) == 0 && sgn(c[1]) == 0 && sgn(c[2]) == 0;
+}
+
+// Q invariant under translation along e: A e = 0 and b·e = 0.
+bool cylinder_along(const Quadric& q, const Vec3q& e) {
+  for (int i = 0; i < 3; ++i)
+    if (sgn(q.A[i][0] * e.x + q.A[i][1] * e.y + q.A[i][2] * e.z) != 0) return false;
+  return sgn(dot(q.b, e)) == 0;
+}
+
+// For two cylinders along the line L = p + t e, both containing L: the restrictions to the plane
+// p + s u + t w (u, w ⊥ e) are binary forms of degree ≤ 2 without constant term; {Q1 = Q2 = 0} = L
+// exactly iff they have no common linear factor over C (their resultant is non-zero).
+bool meet_exactly_in_line(const Quadric& q1, const Quadric& q2, const Vec3q& p, const Vec3q& e) {
+  const Vec3q u = cross(e, Vec3q{Rational(1), Rational(0), Rational(0)}).x == 0 &&
+                          cross(e, Vec3q{Rational(1), Rational(0), Rational(0)}).y == 0 &&
+                          cross(e, Vec3q{Rational(1), Rational(0), Rational(0)}).z == 0
+                      ? cross(e, Vec3q{Rational(0), Rational(1), Rational(0)})
+                      : cross(e, Vec3q{Rational(1), Rational(0), Rational(0)});
+  const Vec3q w = cross(e, u);
+  struct Form {
+    Rational a, b, c, d, f;  // a s² + b st + c t² + d s + f t
+  };
+  auto form = [&](const Quadric& q) {
+    auto quad = [&](const Vec3q& x, const Vec3q& y) {
+      Rational v = 0;
+      const Rational xs[3] = {x.x, x.y, x.z}, ys[3] = {y.x, y.y, y.z};
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) v += xs[i] * q.A[i][j] * ys[j];
+      return v;
+    };
+    const Vec3q g = q.gradient(p);
+    return Form{quad(u, u), 2 * quad(u, w), quad(w, w), dot(g, u), dot(g, w)};
+  };
+  const Form f1 = form(q1), f2 = form(q2);
+  auto linear = [](const Form& f) { return sgn(f.a) == 0 && sgn(f.b) == 0 && sgn(f.c) == 0; };
+  auto homogeneous_quadratic = [](const Form& f) { return sgn(f.d) == 0 && sgn(f.f) == 0; };
+  if (linear(f1) && linear(f2)) return sgn(f1.d * f2.f - f1.f * f2.d) != 0;
+  auto linear_quadratic = [](const Form& l, const Form& q) {
+    // the zero direction (s, t) = (f, −d) of the linear form, in the quadratic form
+    return sgn(q.a * l.f * l.f - q.b * l.f * l.d + q.c * l.d * l.d) != 0;
+  };
+  if (linear(f1) && homogeneous_quadratic(f2)) return linear_quadratic(f1, f2);
+  if (linear(f2) && homogeneous_quadratic(f1)) return linear_quadratic(f2, f1);
+  if (homogeneous_quadratic(f1) && homogeneous_quadratic(f2)) {
+    const Rational r = (f1.a * f2.c - f2.a * f1.c) * (f1.a * f2.c - f2.a * f1.c) -
+                       (f1.a * f2.b - f2.a * f1.b) * (f1.b * f2.c - f2.b * f1.c);
+    return sgn(r) != 0;
+  }
+  return false;
+}
+
+// ---- Generic directions (papers/exact-method.md §2, G1–G3) ---------------------------------------------
+
+const std::vector<Vec3q>& direction_list() {
+  static const std::vector<Vec3q> list = [] {
+    std::vector<Vec3q> v;
+    const long d[][3] = {{1000003, 1009, 17},   {-13, 1000033, 101},  {7, -31, 1000037},     {-997, 991, 1000039},
+                         {1000081, -1013, 907}, {211, 1000099, -557}, {-331, 337, -1000117}, {1000121, 1019, -1021}};
+    for (const auto& a : d) v.push_back({Rational(a[0]), Rational(a[1]), Rational(a[2])});
+    return v;
+  }();
+  return list;
+}
+
+bool generic_for(const Vec3q& c, const std::vector<const PieceBoundary*>& factors, const Rational& mu) {
+  const Rational mu2 = mu * mu;
+  for (const PieceBoundary* b : factors) {
+    const Vec3q& N = b->normal;
+    const std::size_t n = b->vertices.size();
+    // G2: c not normal to the cone.
+    if (mu2 * dot(N, N) * dot(c, c) == (1 + mu2) * dot(c, N) * dot(c, N)) return false;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vec3q e = b->vertices[(k + 1) % n] - b->vertices[k];
+      const Vec3q m = cross(N, e);
+      if (sgn(dot(c, e)) == 0) return false;                                            // G1
+      if (mu2 * dot(c, m) * dot(c, m) == dot(e, e) * dot(c, N) * dot(c, N)) return false;  // G3
+    }
+  }
+  return true;
+}
+
+std::string describe(const std::vector<PieceFace>& piece) {
+  std::ostringstream s;
+  s << "piece {";
+  for (std::size_t i = 0; i < piece.size(); ++i)
+    s << (i ? ", " : "") << piece[i].face << (piece[i].side == Side::above ? "+" : "-");
+  s << "}";
+  return s.str();
+}
+
+}  // namespace
+
+// ---- The decider ---------------------------------------------------------------------------------------
+
+struct AlgebraicPieceDecider::Impl {
+  Polyhedron polyhedron;
+  Rational mu;
+  std::vector<std::array<PieceBoundary, kSides>> boundaries;  // per face, [above, below]
+  std::vector<FacetedUnionVolumes> outer;                     // 8, 16, 32, 64 facets
+
+  Impl(const Polyhedron& p, const Rational& m) : polyhedron(p), mu(m) {
+    for (std::size_t f = 0; f < p.faces.size(); ++f)
+      boundaries.push_back({piece_boundary(p, f, m, Side::above), piece_boundary(p, f, m, Side::below)});
+    for (std::size_t facets : {8, 16, 32, 64}) outer.emplace_back(p, m, facets, PyramidKind::outer);
+  }
+
+  const PieceBoundary& boundary(const PieceFace& f) const { return boundaries[f.face][side_index(f.side)]; }
+
+  PieceDecision decide(const std::vector<PieceFace>& piece) const;
+  CellGeometry focus_cell_geometry(const Combo& combo) const;
+};
+
+namespace {
+
+// The working state of one decision.
+struct PieceWork {
+  const AlgebraicPieceDecider::Impl& impl;
+  std::vector<PieceFace> factors;             // deduplicated
+  std::vector<const PieceBoundary*> bounds;   // per factor
+  std::vector<std::size_t> faces;             // distinct faces
+  std::vector<HalfSpace> outer_rows;          // the outer faceted piece at 8 facets
+  std::vector<Surface> surfaces;              // surviving surfaces, deduplicated
+  std::vector<Candidate> in_piece;            // candidates found in S
+
+  PieceWork(const AlgebraicPieceDecider::Impl& i, const std::vector<PieceFace>& piece) : impl(i) {
+    for (const PieceFace& f : piece) {
+      if (std::none_of(factors.begin(), factors.end(),
+                       [&](const PieceFace& g) { return g.face == f.face && g.side == f.side; }))
+        factors.push_back(f);
+      if (std::find(faces.begin(), faces.end(), f.face) == faces.end()) faces.push_back(f.face);
+    }
+    for (const PieceFace& f : factors) {
+      bounds.push_back(&impl.boundary(f));
+      const FacetedVolume& v = impl.outer[0].volume(f.face, f.side);
+      outer_rows.insert(outer_rows.end(), v.halfspaces.begin(), v.halfspaces.end());
+    }
+  }
+
+  // Outer S ∩ the regions is non-empty (exact LP): a false answer proves that true S misses them.
+  bool may_meet(std::initializer_list<const Region*> regions) const {
+    FacetedVolume v;
+    v.halfspaces = outer_rows;
+    for (const Region* r : regions) v.halfspaces.insert(v.halfspaces.end(), r->begin(), r->end());
+    return solve_piece({&v}).status != PieceStatus::empty;
+  }
+
+  bool may_meet_pair(const Surface& a, const Surface& b) const {
+    for (const Region& ra : a.regions)
+      for (const Region& rb : b.regions)
+        if (may_meet({&ra, &rb})) return true;
+    return false;
+  }
+  bool may_meet_triple(const Surface& a, const Surface& b, const Surface& c) const {
+    for (const Region& ra : a.regions)
+      for (const Region& rb : b.regions)
+        for (const Region& rc : c.regions)
+          if (may_meet({&ra, &rb, &rc})) return true;
+    return false;
+  }
+
+  // Every patch surface of the piece whose patch may meet S, identical surfaces merged.
+  void collect_surfaces() {
+    std::map<std::string, std::size_t> index;
+    auto key = [](const Quadric& q) {
+      std::ostringstream s;
+      for (const auto& row : q.A)
+        for (const Rational& a : row) s << a << ',';
+      s << q.b.x << ',' << q.b.y << ',' << q.b.z << ',' << q.c;
+      return s.str();
+    };
+    for (std::size_t i = 0; i < factors.size(); ++i) {
+      const PieceBoundary& b = *bounds[i];
+      std::vector<const Patch*> patches = {&b.face_patch};
+      for (const Patch& p : b.strips) patches.push_back(&p);
+      for (const Patch& p : b.cones) patches.push_back(&p);
+      for (const Patch* p : patches) {
+        Region r = patch_region(*p);
+        if (!may_meet({&r})) continue;
+        const Quadric q = normalised(p->surface);
+        const std::string k = key(q);
+        auto it = index.find(k);
+        if (it == index.end()) {
+          index.emplace(k, surfaces.size());
+          surfaces.push_back({q, b.face, {std::move(r)}});
+        } else {
+          surfaces[it->second].regions.push_back(std::move(r));
+        }
+      }
+    }
+  }
+
+  // Adds the candidate to in_piece when no factor places it outside.
+  bool consider(const Candidate& x) {
+    for (const PieceBoundary* b : bounds)
+      if (locate_in_piece(*b, [&](const Quadric& q) { return x.sign(q); }) == Location::outside) return false;
+    in_piece.push_back(x);
+    return true;
+  }
+
+  // The face edges of a face shared by two faces of the piece: lines that two surfaces may both contain.
+  bool structural_pair(const Surface& a, const Surface& b) const {
+    for (const PieceBoundary* f : bounds) {
+      const std::size_t n = f->vertices.size();
+      for (std::size_t k = 0; k < n; ++k) {
+        const Vec3q& p = f->vertices[k];
+        const Vec3q e = f->vertices[(k + 1) % n] - p;
+        if (contains_line(a.q, p, e) && contains_line(b.q, p, e) && cylinder_along(a.q, e) && cylinder_along(b.q, e) &&
+            meet_exactly_in_line(a.q, b.q, p, e))
+          return true;
+      }
+    }
+    return false;
+  }
+
+  // The region planes of a factor: where the piecewise description of P_j changes along a line.
+  static std::vector<const Quadric*> region_planes(const PieceBoundary& b) {
+    std::vector<const Quadric*> out = {&b.height};
+    for (std::size_t k = 0; k < b.vertices.size(); ++k)
+      for (const Quadric* q : {&b.outward[k], &b.from_start[k], &b.to_end[k]}) out.push_back(q);
+    return out;
+  }
+
+  // C0: the corners of every face.
+  void corner_candidates() {
+    for (const PieceBoundary* b : bounds)
+      for (const Vec3q& v : b->vertices) consider(rational_candidate(v));
+  }
+
+  // The factors' boundaries, one per distinct face (both sides of a face share edges and ray lines).
+  std::vector<const PieceBoundary*> one_per_face() const {
+    std::vector<const PieceBoundary*> out;
+    for (std::size_t f : faces)
+      for (const PieceBoundary* b : bounds)
+        if (b->face == f) {
+          out.push_back(b);
+          break;
+        }
+    return out;
+  }
+
+  // C1: every face edge meeting the surfaces of the other faces. Where the edge line lies on such a
+  // surface, also its crossings with that factor's region planes (papers/exact-method.md §2, case 2).
+  void edge_candidates() {
+    for (const PieceBoundary* b : one_per_face()) {
+      const std::size_t n = b->vertices.size();
+      for (std::size_t k = 0; k < n; ++k) {
+        const BoundaryCurve& edge = b->curves[3 * k];
+        Region edge_region = curve_region(edge);
+        if (!may_meet({&edge_region})) continue;
+        const Vec3q& p = b->vertices[k];
+        const Vec3q e = b->vertices[(k + 1) % n] - p;
+        for (const PieceBoundary* g : bounds) {
+          if (g->face == b->face) continue;
+          bool on_surface = false;
+          for (const Surface& s : surfaces)
+            if (s.face == g->face) on_surface = !line_meets(s.q, p, e, edge) || on_surface;
+          if (on_surface)
+            for (const Quadric* l : region_planes(*g)) line_meets(*l, p, e, edge);
+        }
+      }
+    }
+  }
+
+  // C2: every generator ray meeting the surfaces of the other faces whose patches it may meet; region
+  // planes as for C1 where the ray's line lies on such a surface.
+  void ray_candidates() {
+    for (const PieceBoundary* b : one_per_face())
+      for (std::size_t curve = 0; curve < b->curves.size(); ++curve) {
+        if (curve % 3 == 0) continue;  // face edges
+        std::vector<Region> rays;
+        for (const PieceBoundary* f : bounds)
+          if (f->face == b->face) {
+            Region r = curve_region(f->curves[curve]);
+            if (may_meet({&r})) rays.push_back(std::move(r));
+          }
+        if (rays.empty()) continue;
+        for (const PieceBoundary* g : bounds) {
+          if (g->face == b->face) continue;
+          bool on_surface = false;
+          for (const Surface& s : surfaces) {
+            if (s.face != g->face) continue;
+            bool meets = false;
+            for (const Region& r : rays)
+              for (const Region& rs : s.regions) meets = meets || may_meet({&r, &rs});
+            if (meets) on_surface = !ray_meets(s.q, b->face, curve) || on_surface;
+          }
+          if (on_surface)
+            for (const Quadric* l : region_planes(*g)) ray_meets(*l, b->face, curve);
+        }
+      }
+  }
+
+  // C3: three surfaces of three faces whose patches may meet in S.
+  void triple_candidates() {
+    for (std::size_t a = 0; a < surfaces.size(); ++a)
+      for (std::size_t b = a + 1; b < surfaces.size(); ++b) {
+        if (surfaces[a].face == surfaces[b].face || structural_pair(surfaces[a], surfaces[b])) continue;
+        if (!may_meet_pair(surfaces[a], surfaces[b])) continue;
+        for (std::size_t c = b + 1; c < surfaces.size(); ++c) {
+          const Surface &sa = surfaces[a], &sb = surfaces[b], &sc = surfaces[c];
+          if (sc.face == sa.face || sc.face == sb.face) continue;
+          if (structural_pair(sa, sc) || structural_pair(sb, sc)) continue;  // their points are C1 points
+          if (!may_meet_triple(sa, sb, sc)) continue;
+          try {
+            for (AlgebraicPoint& x : intersect(sa.q, sb.q, sc.q)) consider(algebraic_candidate(std::move(x)));
+          } catch (const PositiveDimensional&) {
+            // three surfaces through a common curve: its points are critical points of pairs (C4)
+          }
+        }
+      }
+  }
+
+  // The line p + t e (t ∈ [0,1] on the edge) meeting q; false when the line lies on q (§2 case 2).
+  bool line_meets(const Quadric& q, const Vec3q& p, const Vec3q& e, const BoundaryCurve& edge) {
+    auto on_edge = [&](const Candidate& x) {
+      for (const Quadric& l : edge.bounds)
+        if (x.sign(l) < 0) return false;
+      return true;
+    };
+    if (q.is_affine()) {
+      const auto c = restrict_to_line(q, p, e);  // c0 + c1 t
+      if (sgn(c[1]) == 0) return sgn(c[0]) != 0;
+      const Candidate x = rational_candidate(p + (-c[0] / c[1]) * e);
+      if (on_edge(x)) consider(x);
+      return true;
+    }
+    try {
+      for (AlgebraicPoint& a : intersect(q, p, e)) {
+        const Candidate x = algebraic_candidate(std::move(a));
+        if (on_edge(x)) consider(x);
+      }
+    } catch (const PositiveDimensional&) {
+      return false;
+    }
+    return true;
+  }
+
+  // The generator-ray line `curve` (3k + 1 or 3k + 2) of `face` meeting q, kept when it lies on that ray
+  // of a factor of this face; false when the ray's line lies on q.
+  bool ray_meets(const Quadric& q, std::size_t face, std::size_t curve) {
+    const PieceBoundary* any = nullptr;
+    for (const PieceBoundary* b : bounds)
+      if (b->face == face) any = b;
+    const BoundaryCurve& ray = any->curves[curve];
+    try {
+      for (AlgebraicPoint& a : intersect(ray.surfaces[0], ray.surfaces[1], q)) {
+        const Candidate x = algebraic_candidate(std::move(a));
+        auto sign_of = [&](const Quadric& l) { return x.sign(l); };
+        if (std::any_of(bounds.begin(), bounds.end(),
+                        [&](const PieceBoundary* b) { return b->face == face && curve_contains(b->curves[curve], sign_of); }))
+          consider(x);
+      }
+    } catch (const PositiveDimensional&) {
+      return false;
+    }
+    return true;
+  }
+
+  // C4 for direction c; false when a system is positive-dimensional (c must change, (G4)).
+  bool critical_candidates(const Vec3q& c) {
+    for (std::size_t a = 0; a < surfaces.size(); ++a)
+      for (std::size_t b = a + 1; b < surfaces.size(); ++b) {
+        const Surface &sa = surfaces[a], &sb = surfaces[b];
+        if (sa.face == sb.face || structural_pair(sa, sb) || !may_meet_pair(sa, sb)) continue;
+        if (share_component(sa.q, sb.q)) continue;  // §4: a common plane adds no critical point
+        try {
+          for (AlgebraicPoint& x : critical_points(c, sa.q, sb.q)) consider(algebraic_candidate(std::move(x)));
+        } catch (const PositiveDimensional&) {
+          return false;
+        }
+      }
+    return true;
+  }
+
+  // C4 for a coordinate direction c (not generic): a pair with a face plane normal to c is level along
+  // the plane (its extreme points are C1–C3 points); cones with a level generator line add that line's
+  // meetings with the other factors (like C1). Throws when another system is positive-dimensional.
+  void axis_candidates(const Vec3q& c, const std::vector<PieceFace>& piece) {
+    auto level_plane = [&](const Quadric& q) { return q.is_affine() && cross(q.b, c) == Vec3q{}; };
+    for (std::size_t a = 0; a < surfaces.size(); ++a)
+      for (std::size_t b = a + 1; b < surfaces.size(); ++b) {
+        const Surface &sa = surfaces[a], &sb = surfaces[b];
+        if (sa.face == sb.face || structural_pair(sa, sb) || !may_meet_pair(sa, sb)) continue;
+        if (level_plane(sa.q) || level_plane(sb.q) || share_component(sa.q, sb.q)) continue;
+        try {
+          for (AlgebraicPoint& x : critical_points(c, sa.q, sb.q)) consider(algebraic_candidate(std::move(x)));
+        } catch (const PositiveDimensional&) {
+          throw std::runtime_error("AlgebraicPieceDecider: a curve of " + describe(piece) + " is level along an axis");
+        }
+      }
+    for (const PieceBoundary* b : bounds) {
+      // A = |N|²I − (1+mu²)NNᵀ, A⁻¹c = (c + (1+mu²)(c·N)/(|N|² − (1+mu²)|N|²) N)/|N|²; level iff cᵀA⁻¹c = 0.
+      const Vec3q& N = b->normal;
+      const Rational nn = dot(N, N), k = 1 + impl.mu * impl.mu;
+      const Vec3q d = c + (k * dot(c, N) / (nn - k * nn)) * N;
+      if (sgn(dot(c, d)) != 0) continue;
+      for (std::size_t v = 0; v < b->vertices.size(); ++v) {
+        const BoundaryCurve fake{CurveKind::face_edge, 0, 0, {}, {}};
+        for (std::size_t j = 0; j < factors.size(); ++j) {
+          if (bounds[j]->face == b->face) continue;
+          for (const Quadric* l : region_planes(*bounds[j])) line_meets(*l, b->vertices[v], d, fake);
+          for (const Surface& s : surfaces)
+            if (s.face == bounds[j]->face) line_meets(s.q, b->vertices[v], d, fake);
+        }
+      }
+    }
+  }
+
+  // A rational point strictly inside every factor near the centroid of the points found in S.
+  std::optional<Vec3q> interior_witness() const {
+    if (in_piece.size() < 4) return std::nullopt;
+    for (int digits : {20, 60}) {
+      Vec3q sum{};
+      for (const Candidate& x : in_piece) sum = sum + x.approximation(digits);
+      const Vec3q centre = Rational(1, static_cast<long>(in_piece.size())) * sum;
+      bool inside = true;
+      for (const PieceBoundary* b : bounds)
+        if (locate_in_piece(*b, [&](const Quadric& q) { return sign_at(q, centre); }) != Location::inside) {
+          inside = false;
+          break;
+        }
+      if (inside) return centre;
+    }
+    return std::nullopt;
+  }
+
+  // Every point of S found for direction c has the same c·x: min = max of c over S, so S is planar.
+  bool level_along(const Vec3q& c) const {
+    for (const Candidate& x : in_piece)
+      if (x.compare_along(c, in_piece.front()) != 0) return false;
+    return true;
+  }
+
+  // Two factors smooth at x ∈ S with opposite outward normals ∇Q_i, ∇Q_j (cross product zero, dot < 0).
+  std::optional<std::array<std::size_t, 2>> tangency_at(const Candidate& x) const {
+    std::vector<std::pair<std::size_t, const Quadric*>> smooth;  // factor, surface of its one patch at x
+    auto sign_of = [&](const Quadric& q) { return x.sign(q); };
+    for (std::size_t i = 0; i < factors.size(); ++i) {
+      const PieceBoundary& b = *bounds[i];
+      if (locate_in_piece(b, sign_of) != Location::boundary) continue;
+      // smooth: not on a face edge; then the one patch holding x gives the normal
+      bool on_edge = false;
+      for (std::size_t k = 0; k < b.vertices.size(); ++k)
+        if (curve_contains(b.curves[3 * k], sign_of)) on_edge = true;
+      if (on_edge) continue;
+      const Quadric* surface = nullptr;
+      if (patch_contains(b.face_patch, sign_of)) surface = &b.face_patch.surface;
+      for (const Patch& p : b.strips)
+        if (!surface && patch_contains(p, sign_of)) surface = &p.surface;
+      for (const Patch& p : b.cones)
+        if (!surface && patch_contains(p, sign_of)) surface = &p.surface;
+      if (surface) smooth.emplace_back(i, surface);
+    }
+    for (std::size_t a = 0; a < smooth.size(); ++a)
+      for (std::size_t b = a + 1; b < smooth.size(); ++b)
+        if (opposite_normals(*smooth[a].second, *smooth[b].second, x)) return {{smooth[a].first, smooth[b].first}};
+    return std::nullopt;
+  }
+
+  // ∇Q1 × ∇Q2 = 0 and ∇Q1·∇Q2 < 0 at x: each component is a quadric in x (gradients are affine).
+  static bool opposite_normals(const Quadric& q1, const Quadric& q2, const Candidate& x) {
+    // ∇Q = 2Ax + b: row i as an affine quadric.
+    auto grad = [](const Quadric& q, int i) {
+      Quadric g;
+      g.b = {2 * q.A[i][0], 2 * q.A[i][1], 2 * q.A[i][2]};
+      const Rational bs[3] = {q.b.x, q.b.y, q.b.z};
+      g.c = bs[i];
+      return g;
+    };
+    std::array<Quadric, 3> g1, g2;
+    for (int i = 0; i < 3; ++i) {
+      g1[i] = grad(q1, i);
+      g2[i] = grad(q2, i);
+    }
+    for (int i = 0; i < 3; ++i) {
+      const int j = (i + 1) % 3, k = (i + 2) % 3;
+      if (x.sign(product(g1[j], g2[k]) + Rational(-1) * product(g1[k], g2[j])) != 0) return false;
+    }
+    const Quadric d = product(g1[0], g2[0]) + product(g1[1], g2[1]) + product(g1[2], g2[2]);
+    return x.sign(d) < 0;
+  }
+
+  // SPEC §3's dual certificate from the outer faceted pieces, facet counts increasing; `want` is
+  // proves_empty or proves_no_interior.
+  std::optional<DualCertificate> outer_certificate(DualCheck want, const std::vector<PieceFace>& piece) const {
+    for (const FacetedUnionVolumes& level : impl.outer) {
+      std::vector<const FacetedVolume*> volumes;
+      for (const PieceFace& f : piece) volumes.push_back(&level.volume(f.face, f.side));
+      const PieceSolution s = solve_piece(volumes);
+      if (s.status == PieceStatus::interior) return std::nullopt;  // finer pyramids could still settle it, but
+      if (want == DualCheck::proves_empty && s.status != PieceStatus::empty) continue;
+      const DualCertificate c = dual_certificate(volumes, s.multipliers);
+      if (check_dual_certificate(impl.polyhedron, impl.mu, piece, c) == want) return c;
+    }
+    return std::nullopt;
+  }
+};
+
+}  // namespace
+
+PieceDecision AlgebraicPieceDecider::Impl::decide(const std::vector<PieceFace>& piece) const {
+  PieceWork work(*this, piece);
+  PieceDecision out;
+  out.path = DecisionPath::algebraic;
+  work.collect_surfaces();
+  // The direction-free candidates, cheapest first; a verified interior point ends the search early.
+  auto found_interior = [&] {
+    if (auto x = work.interior_witness()) {
+      out.status = PieceStatus::interior;
+      out.point = x;
+      return true;
+    }
+    return false;
+  };
+  work.corner_candidates();
+  work.edge_candidates();
+  if (found_interior()) return out;
+  work.ray_candidates();
+  if (found_interior()) return out;
+  work.triple_candidates();
+  if (found_interior()) return out;
+
+  std::vector<Vec3q> used;  // directions whose critical points are in work.in_piece
+  for (const Vec3q& c : direction_list()) {
+    if (!generic_for(c, work.bounds, mu)) continue;
+    const std::size_t before = work.in_piece.size();
+    if (!work.critical_candidates(c)) {
+      work.in_piece.resize(before);
+      continue;
+    }
+    used.push_back(c);
+    if (work.in_piece.empty()) break;  // the theorem: S is empty
+    if (found_interior()) return out;
+    if (used.size() == 1 && work.level_along(c)) break;  // min = max of c over S: S planar
+    if (used.size() == 3) break;
+  }
+  if (used.empty()) throw std::runtime_error("AlgebraicPieceDecider: no generic direction for " + describe(piece));
+
+  if (work.in_piece.empty()) {
+    out.status = PieceStatus::empty;
+    out.certificate = work.outer_certificate(DualCheck::proves_empty, piece);
+    return out;
+  }
+  // Non-empty without an interior witness: prove that S has no interior.
+  out.status = PieceStatus::touching;
+  const auto rational = std::find_if(work.in_piece.begin(), work.in_piece.end(),
+                                     [](const Candidate& x) { return x.rational.has_value(); });
+  const Candidate& witness = rational != work.in_piece.end() ? *rational : work.in_piece.front();
+  if (witness.rational)
+    out.point = witness.rational;
+  else
+    out.algebraic_point = witness.algebraic->data();
+
+  bool proved = false;
+  // A face listed on both sides: S ⊂ P+ ∩ P− = F, with w_+ = −N, w_− = N.
+  for (std::size_t i = 0; i < piece.size() && !proved; ++i)
+    for (std::size_t j = 0; j < piece.size() && !proved; ++j)
+      if (piece[i].face == piece[j].face && piece[i].side == Side::above && piece[j].side == Side::below) {
+        DualCertificate c{std::vector<Vec3q>(piece.size())};
+        c.w[i] = -polyhedron.faces[piece[i].face].normal;
+        c.w[j] = polyhedron.faces[piece[i].face].normal;
+        if (check_dual_certificate(polyhedron, mu, piece, c) == DualCheck::proves_no_interior) {
+          out.certificate = c;
+          proved = true;
+        }
+      }
+  if (!proved)
+    if (auto c = work.outer_certificate(DualCheck::proves_no_interior, piece)) {
+      out.certificate = c;
+      proved = true;
+    }
+  for (const Candidate& x : work.in_piece) {
+    if (auto t = work.tangency_at(x)) {
+      // the tangency's point is the witness
+      out.point.reset();
+      out.algebraic_point.reset();
+      if (x.rational)
+        out.point = x.rational;
+      else
+        out.algebraic_point = x.algebraic->data();
+      // factor indices of the deduplicated list → indices into the caller's piece
+      std::array<std::size_t, 2> idx{};
+      for (int k = 0; k < 2; ++k)
+        for (std::size_t i = 0; i < piece.size(); ++i)
+          if (piece[i].face == work.factors[(*t)[k]].face && piece[i].side == work.factors[(*t)[k]].side) {
+            idx[k] = i;
+            break;
+          }
+      out.tangency = idx;
+      proved = true;
+      break;
+    }
+  }
+  // The level test: every point of S found for the first direction has the same c·x (min = max).
+  if (!proved && work.level_along(used.front())) proved = true;
+  if (!proved)
+    throw std::runtime_error("AlgebraicPieceDecider: " + describe(piece) +
+                             " is non-empty, but neither an interior point nor a proof of no interior was found");
+  return out;
+}
+
+namespace {
+
+bool same_point(const Candidate& a, const Candidate& b) {
+  if (a.rational && b.rational) return *a.rational == *b.rational;
+  for (const Vec3q& e : {Vec3q{Rational(1), Rational(0), Rational(0)}, Vec3q{Rational(0), Rational(1), Rational(0)},
+                         Vec3q{Rational(0), Rational(0), Rational(1)}})
+    if (a.compare_along(e, b) != 0) return false;
+  return true;
+}
+
+std::string rounded(const Rational& q, int digits, bool up) {
+  Integer scale;
+  mpz_ui_pow_ui(scale.get_mpz_t(), 10, static_cast<unsigned long>(digits));
+  const Rational s = q * scale;
+  Integer n;
+  if (up)
+    mpz_cdiv_q(n.get_mpz_t(), s.get_num_mpz_t(), s.get_den_mpz_t());
+  else
+    mpz_fdiv_q(n.get_mpz_t(), s.get_num_mpz_t(), s.get_den_mpz_t());
+  std::string t = Integer(abs(n)).get_str();
+  if (static_cast<int>(t.size()) <= digits) t.insert(0, static_cast<std::size_t>(digits) + 1 - t.size(), '0');
+  t.insert(t.size() - static_cast<std::size_t>(digits), ".");
+  return (sgn(n) < 0 ? "-" : "") + t;
+}
+
+}  // namespace
+
+CellGeometry AlgebraicPieceDecider::Impl::focus_cell_geometry(const Combo& combo) const {
+  CellGeometry out;
+  std::vector<Candidate> vertices;
+  std::array<std::optional<Rational>, 3> lo, hi;  // outward 31-digit bounds of the extremes
+  for (int pattern = 0; pattern < 16; ++pattern) {
+    std::vector<PieceFace> piece;
+    for (int i = 0; i < 4; ++i) piece.push_back({combo[i], (pattern >> i & 1) ? Side::below : Side::above});
+    PieceWork work(*this, piece);
+    work.collect_surfaces();
+    work.corner_candidates();
+    work.edge_candidates();
+    work.ray_candidates();
+    work.triple_candidates();
+    for (const Candidate& x : work.in_piece)
+      if (std::none_of(vertices.begin(), vertices.end(), [&](const Candidate& y) { return same_point(x, y); }))
+        vertices.push_back(x);
+    for (int axis = 0; axis < 3; ++axis) {
+      Vec3q e{};
+      (axis == 0 ? e.x : axis == 1 ? e.y : e.z) = 1;
+      work.axis_candidates(e, piece);
+    }
+    for (const Candidate& x : work.in_piece) {
+      const auto box = x.rational ? std::array<RationalInterval, 3>{RationalInterval{x.rational->x, x.rational->x},
+                                                                    RationalInterval{x.rational->y, x.rational->y},
+                                                                    RationalInterval{x.rational->z, x.rational->z}}
+                                  : x.algebraic->enclosure(31);
+      for (int axis = 0; axis < 3; ++axis) {
+        if (!lo[axis] || box[axis].lower < *lo[axis]) lo[axis] = box[axis].lower;
+        if (!hi[axis] || box[axis].upper > *hi[axis]) hi[axis] = box[axis].upper;
+      }
+    }
+  }
+  for (const Candidate& x : vertices) {
+    if (x.rational) {
+      AlgebraicPointData d;
+      const Vec3q& r = *x.rational;
+      Integer L = 1;
+      for (const Rational* a : {&r.x, &r.y, &r.z}) mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), a->get_den_mpz_t());
+      d.polynomial = {Integer(0), Integer(1)};
+      d.lower = -1;
+      d.upper = 1;
+      const Rational xs[3] = {r.x, r.y, r.z};
+      for (int i = 0; i < 3; ++i) {
+        d.numerators[i] = {Rational(xs[i] * L).get_num()};
+        d.decimals[i] = rounded(xs[i], 30, false);
+      }
+      d.denominator = {L};
+      out.vertices.push_back(std::move(d));
+    } else {
+      out.vertices.push_back(x.algebraic->data());
+    }
+  }
+  for (int axis = 0; axis < 3; ++axis)
+    if (lo[axis]) {
+      out.box_min[axis] = rounded(*lo[axis], 30, false);
+      out.box_max[axis] = rounded(*hi[axis], 30, true);
+    }
+  return out;
+}
+
+AlgebraicPieceDecider::AlgebraicPieceDecider(const Polyhedron& polyhedron, const Rational& mu)
+    : impl_(std::make_unique<Impl>(polyhedron, mu)) {}
+AlgebraicPieceDecider::~AlgebraicPieceDecider() = default;
+
+PieceDecision AlgebraicPieceDecider::decide(const std::vector<PieceFace>& piece) const { return impl_->decide(piece); }
+CellGeometry AlgebraicPieceDecider::focus_cell_geometry(const Combo& combo) const {
+  return impl_->focus_cell_geometry(combo);
+}
+
+}  // namespace regrasp
