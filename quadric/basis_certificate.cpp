@@ -49,7 +49,9 @@ std::optional<ExactBasis> exact_basis(const DoubleLpSolution& solution, std::spa
     const int r = solution.basis[k];
     if (r < 0) return std::nullopt;
     out.factors[k] = origins[static_cast<std::size_t>(r)].factor;
-    out.rows[k] = exact_row(rows[static_cast<std::size_t>(r)], polyhedron, piece[out.factors[k]].face);
+    const RowOrigin& o = origins[static_cast<std::size_t>(r)];
+    out.rows[k] = exact_row(rows[static_cast<std::size_t>(r)], o.kind, polyhedron, piece[o.factor].face,
+                            piece[o.factor].side);
   }
   return out;
 }

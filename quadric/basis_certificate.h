@@ -3,7 +3,7 @@
 #pragma once
 //
 // Neither is trusted: the caller accepts a certificate only after checking it. A basis row of factor i
-// stands for the exact half-space exact_row(row, polyhedron, face of factor i) (faceted_rows.h).
+// stands for the exact half-space exact_row(row, its kind, polyhedron, factor i) (faceted_rows.h).
 
 #include "quadric/certificate.h"
 #include "quadric/certificate_filter.h"
@@ -18,6 +18,7 @@ namespace regrasp {
 // Where a row of the piece LP comes from: the factor of the piece whose faceted volume it belongs to.
 struct RowOrigin {
   std::size_t factor;
+  RowKind kind;
 };
 
 // w_i = -sum_k y_k a_k over the basis rows of factor i (a_k = g/|g|_1 in doubles), scaled and rounded to

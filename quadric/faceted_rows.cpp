@@ -15,8 +15,8 @@ Vec3d unit(const Vec3d& v) { return (1 / std::sqrt(dot(v, v))) * v; }
 
 }  // namespace
 
-std::vector<LpRow> faceted_rows(const LpFrame& frame, const Polyhedron& polyhedron, std::size_t face, Side side,
-                                double mu, std::size_t m, PyramidKind kind) {
+FacetedRows faceted_rows(const LpFrame& frame, const Polyhedron& polyhedron, std::size_t face, Side side, double mu,
+                         std::size_t m, PyramidKind kind) {
   const double s = static_cast<double>(side);
   const Face& f = polyhedron.faces[face];
   std::vector<Vec3d> corners;  // in the frame: x' = (x - c) / L
@@ -34,18 +34,19 @@ std::vector<LpRow> faceted_rows(const LpFrame& frame, const Polyhedron& polyhedr
     const double phi = 2 * pi * static_cast<double>(k) / static_cast<double>(m);
     gen.push_back(s * (n + rho * (std::cos(phi) * u + std::sin(phi) * w)));
   }
-  std::vector<LpRow> rows;
-  auto add = [&](Vec3d g) {  // g·x' >= min_F g·v, scaled to |g|_1 = 1
+  FacetedRows out;
+  auto add = [&](Vec3d g, RowKind kind) {  // g·x' >= min_F g·v, scaled to |g|_1 = 1
     g = (1 / (std::fabs(g.x) + std::fabs(g.y) + std::fabs(g.z))) * g;
     double b = dot(g, corners[0]);
     for (const Vec3d& v : corners) b = std::min(b, dot(g, v));
-    rows.push_back({{g.x, g.y, g.z}, b});
+    out.rows.push_back({{g.x, g.y, g.z}, b});
+    out.kinds.push_back(kind);
   };
-  add(s * n);
+  add(s * n, {RowKind::Type::face_plane});
   for (std::size_t k = 0; k < m; ++k) {
     Vec3d g = cross(gen[k], gen[(k + 1) % m]);
     if (dot(g, s * n) < 0) g = -g;
-    add(g);
+    add(g, {RowKind::Type::facet});
   }
   // Generator x edge planes supporting both sC (g·r >= 0 for every generator, g orthogonal to exactly
   // one) and F (the edge minimises g).
@@ -66,14 +67,20 @@ std::vector<LpRow> faceted_rows(const LpFrame& frame, const Polyhedron& polyhedr
       const double b = dot(g, corners[k]);
       bool minimal = true;
       for (const Vec3d& v : corners) minimal = minimal && dot(g, v) >= b - kTolerance * (1 + std::fabs(b));
-      if (minimal) add(g);
+      if (minimal) add(g, {RowKind::Type::edge, k});
     }
-  return rows;
+  return out;
 }
 
-HalfSpace exact_row(const LpRow& row, const Polyhedron& polyhedron, std::size_t face) {
-  const Vec3q g{rational_from_double(row.a[0]), rational_from_double(row.a[1]), rational_from_double(row.a[2])};
+HalfSpace exact_row(const LpRow& row, const RowKind& kind, const Polyhedron& polyhedron, std::size_t face, Side side) {
   const Face& f = polyhedron.faces[face];
+  Vec3q g{rational_from_double(row.a[0]), rational_from_double(row.a[1]), rational_from_double(row.a[2])};
+  if (kind.type == RowKind::Type::face_plane) {
+    g = Rational(static_cast<int>(side)) * f.normal;
+  } else if (kind.type == RowKind::Type::edge) {
+    const Vec3q e = face_vertex(polyhedron, face, kind.edge + 1) - face_vertex(polyhedron, face, kind.edge);
+    g = g - Rational(dot(g, e) / squared_length(e)) * e;
+  }
   Rational b = dot(g, face_vertex(polyhedron, face, 0));
   for (std::size_t k = 1; k < f.vertices.size(); ++k) b = std::min(b, Rational(dot(g, face_vertex(polyhedron, face, k))));
   return {g, b};

@@ -38,7 +38,7 @@ class Level {
         for (Side s : {Side::above, Side::below})
           rows_[index(kind)].push_back(faceted_rows(frame, polyhedron, f, s, mu.get_d(), m, kind));
   }
-  const std::vector<LpRow>& rows(PyramidKind kind, const PieceFace& p) const { return rows_[index(kind)][slot(p)]; }
+  const FacetedRows& rows(PyramidKind kind, const PieceFace& p) const { return rows_[index(kind)][slot(p)]; }
   const FacetedVolume& exact(PyramidKind kind, const PieceFace& p) const {
     const std::size_t i = 2 * slot(p) + index(kind);
     std::call_once(once_[i], [&] {
@@ -53,7 +53,7 @@ class Level {
   const Polyhedron* polyhedron_;
   Rational mu_;
   std::size_t m_;
-  std::array<std::vector<std::vector<LpRow>>, 2> rows_;
+  std::array<std::vector<FacetedRows>, 2> rows_;
   std::unique_ptr<std::once_flag[]> once_;
   mutable std::vector<FacetedVolume> exact_;
 };
@@ -66,9 +66,9 @@ struct PieceRows {
     rows.clear();
     origins.clear();
     for (std::size_t i = 0; i < piece.size(); ++i) {
-      const std::vector<LpRow>& r = level.rows(kind, piece[i]);
-      rows.insert(rows.end(), r.begin(), r.end());
-      origins.insert(origins.end(), r.size(), RowOrigin{i});
+      const FacetedRows& r = level.rows(kind, piece[i]);
+      rows.insert(rows.end(), r.rows.begin(), r.rows.end());
+      for (const RowKind& k : r.kinds) origins.push_back({i, k});
     }
   }
 };
