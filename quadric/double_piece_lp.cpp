@@ -80,7 +80,7 @@ bool start_basis(std::span<const LpRow> rows, std::array<int, 4>& basis) {
 
 }  // namespace
 
-DoubleLpSolution solve_piece_lp(std::span<const LpRow> rows) {
+DoubleLpSolution solve_piece_lp(std::span<const LpRow> rows, double stop_below) {
   DoubleLpSolution out;
   std::array<int, 4> basis;
   if (!start_basis(rows, basis)) return out;
@@ -95,6 +95,7 @@ DoubleLpSolution solve_piece_lp(std::span<const LpRow> rows) {
       for (int k = 0; k < 4; ++k) z[i] += inv[i][k] * rhs(rows, basis[k]);
     Vec4 y;
     for (int k = 0; k < 4; ++k) y[k] = -inv[3][k];
+    if (z[3] < stop_below) return {true, true, z[3], {z[0], z[1], z[2]}, basis, y};
     // The most violated row.
     int entering = -1;
     double worst = -kFeasibility;
@@ -104,7 +105,7 @@ DoubleLpSolution solve_piece_lp(std::span<const LpRow> rows) {
       if (slack < worst) worst = slack, entering = h;
     }
     if (entering < 0) {
-      out = {true, z[3], {z[0], z[1], z[2]}, basis, y};
+      out = {true, false, z[3], {z[0], z[1], z[2]}, basis, y};
       return out;
     }
     // alpha = M^-T A_r: A_r = sum_k alpha_k A_{B_k}.

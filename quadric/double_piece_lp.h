@@ -19,13 +19,17 @@ struct LpRow {
 
 struct DoubleLpSolution {
   bool solved = false;           // false: iteration cap or a singular basis (the caller falls back)
+  bool early = false;            // stopped at t < stop_below: t bounds t* from above, x is not feasible
   double t = 0;                  // the optimum t*
   std::array<double, 3> x{};     // an optimal x
   std::array<int, 4> basis{};    // the rows of the optimal basis; -1 is the row t <= 1
   std::array<double, 4> y{};     // their multipliers: y >= 0 (up to rounding), sum y_k (a_k, 1) = (0, 1)
 };
 
-// Inputs: at least three rows whose a span R^3 (else solved = false).
-DoubleLpSolution solve_piece_lp(std::span<const LpRow> rows);
+// Inputs: at least three rows whose a span R^3 (else solved = false). The dual simplex method keeps a
+// dual feasible basis whose vertex's t bounds t* from above, so once that t is below `stop_below` the
+// basis already proves t* < stop_below: it stops there (solved, `early`), since an emptiness
+// certificate needs no more.
+DoubleLpSolution solve_piece_lp(std::span<const LpRow> rows, double stop_below = -1e300);
 
 }  // namespace regrasp

@@ -23,6 +23,8 @@ constexpr std::size_t kLevels = std::size(kFacetCounts);
 // decide nothing: a wrong route only costs a failed verification.
 constexpr double kInteriorRoute = 1e-9;
 constexpr double kEmptyRoute = -1e-9;
+// The outer LP stops once its dual bound shows t* < kEarlyStop: deep enough for a rounded certificate.
+constexpr double kEarlyStop = -1e-6;
 
 std::size_t slot(const PieceFace& p) { return 2 * p.face + (p.side == Side::above ? 0 : 1); }
 
@@ -108,6 +110,13 @@ struct PieceDecider::Impl {
   DualCertificateFilter certificate_filter;
   mutable std::array<std::once_flag, kLevels> level_once;
   mutable std::array<std::unique_ptr<Level>, kLevels> levels;
+  // Pair cache: most empty pieces already have an empty two-factor sub-piece, shared by many pieces.
+  struct Pair {
+    std::once_flag once;
+    bool empty = false;
+    std::array<IntegerVector, 2> w;  // proves {first, second} empty, checked
+  };
+  mutable std::vector<Pair> pairs;  // index slot_a * 2n + slot_b, slot_a < slot_b
   mutable std::once_flag algebraic_once;
   mutable std::unique_ptr<AlgebraicPieceDecider> algebraic;
 
@@ -115,7 +124,11 @@ struct PieceDecider::Impl {
       : polyhedron(p), mu(m), mode(d), frame(lp_frame(p)), certificate_filter(p, m) {
     for (std::size_t f = 0; f < p.faces.size(); ++f) volumes.emplace_back(polyhedron, f, mu);
     for (const UnionVolume& v : volumes) strictly_inside.emplace_back(v);
+    pairs = std::vector<Pair>(4 * p.faces.size() * p.faces.size());
   }
+
+  const Pair& pair(const PieceFace& a, const PieceFace& b) const;
+  std::optional<PieceDecision> empty_by_pairs(const std::vector<PieceFace>& piece) const;
 
   const Level& level(std::size_t k) const {
     std::call_once(level_once[k], [&] { levels[k] = std::make_unique<Level>(polyhedron, mu, kFacetCounts[k], frame); });
@@ -183,14 +196,52 @@ std::optional<PieceDecision> PieceDecider::Impl::settle_exactly(const std::vecto
   return settle_flat(piece, level, *flat, {s.point});
 }
 
+// The two-factor piece {a, b} (slot(a) < slot(b)), tried once for emptiness with the m = 8 outer LP.
+const PieceDecider::Impl::Pair& PieceDecider::Impl::pair(const PieceFace& a, const PieceFace& b) const {
+  Pair& entry = pairs[slot(a) * 2 * polyhedron.faces.size() + slot(b)];
+  std::call_once(entry.once, [&] {
+    const std::vector<PieceFace> piece{a, b};
+    thread_local PieceRows rows;
+    rows.assign(level(0), PyramidKind::outer, piece);
+    const DoubleLpSolution out = solve_piece_lp(rows.rows, kEarlyStop);
+    if (!out.solved || !(out.t < kEmptyRoute)) return;
+    const auto w = rounded_certificate(out, rows.rows, rows.origins, 2);
+    if (!w || !(certificate_filter.proves_empty(piece, *w) ||
+                check_dual_certificate(polyhedron, mu, piece, dual_certificate(*w)) == DualCheck::proves_empty))
+      return;
+    entry.empty = true;
+    entry.w = {(*w)[0], (*w)[1]};
+  });
+  return entry;
+}
+
+// Empty if an empty two-factor sub-piece is known: its certificate, zero on the other factors, is one
+// for the piece (the zero vectors add nothing to sum w nor to sigma).
+std::optional<PieceDecision> PieceDecider::Impl::empty_by_pairs(const std::vector<PieceFace>& piece) const {
+  for (std::size_t i = 0; i < piece.size(); ++i)
+    for (std::size_t j = i + 1; j < piece.size(); ++j) {
+      if (piece[i].face == piece[j].face) continue;
+      const bool ordered = slot(piece[i]) < slot(piece[j]);
+      const Pair& p = ordered ? pair(piece[i], piece[j]) : pair(piece[j], piece[i]);
+      if (!p.empty) continue;
+      std::vector<IntegerVector> w(piece.size(), IntegerVector{0, 0, 0});
+      w[i] = p.w[ordered ? 0 : 1];
+      w[j] = p.w[ordered ? 1 : 0];
+      return empty(dual_certificate(w));
+    }
+  return std::nullopt;
+}
+
 std::optional<PieceDecision> PieceDecider::Impl::decide_fast(const std::vector<PieceFace>& piece) const {
+  if (piece.size() > 2)
+    if (std::optional<PieceDecision> d = empty_by_pairs(piece)) return d;
   std::optional<DualCertificate> flat = same_face_certificate(polyhedron, piece);
   if (flat && check_dual_certificate(polyhedron, mu, piece, *flat) != DualCheck::proves_no_interior) flat.reset();
   thread_local PieceRows rows;
   for (std::size_t k = 0; k < kLevels; ++k) {
     const Level& lv = level(k);
     rows.assign(lv, PyramidKind::outer, piece);
-    const DoubleLpSolution out = solve_piece_lp(rows.rows);
+    const DoubleLpSolution out = solve_piece_lp(rows.rows, kEarlyStop);
     if (!out.solved) {
       if (std::optional<PieceDecision> d = settle_exactly(piece, lv, flat)) return d;
       continue;
