@@ -9,6 +9,7 @@
 #include "quadric/piece_decision.h"
 
 #include <gtest/gtest.h>
+#include <tbb/parallel_for.h>
 
 #include <map>
 #include <random>
@@ -238,6 +239,30 @@ TEST(PieceDecision, StatusIsInvariantUnderExactRigidMotions) {
           EXPECT_TRUE(strictly_in_piece(q, mu, piece, *b.point));
         }
       }
+  }
+}
+
+// decide() from TBB tasks on one decider (lazy levels and the pair cache filled concurrently) gives what
+// a fresh decider gives sequentially.
+TEST(PieceDecision, ConcurrentDecisionsEqualSequentialOnes) {
+  const Rational mu(1, 10);
+  const Polyhedron p = object("paper-c-40.off");
+  std::vector<std::vector<PieceFace>> pieces;
+  const std::vector<Combo> combos = enumerate_combos(face_normals(p), mu);
+  for (std::size_t c = 0; c < combos.size(); c += 3)
+    for (unsigned s = 0; s < 16; ++s) pieces.push_back(piece_of(combos[c], s));
+  ASSERT_GT(pieces.size(), 1000u);
+  std::vector<PieceDecision> parallel(pieces.size());
+  const PieceDecider shared(p, mu, DecisionMode::fast_then_algebraic);
+  tbb::parallel_for(std::size_t{0}, pieces.size(), [&](std::size_t i) { parallel[i] = shared.decide(pieces[i]); });
+  const PieceDecider fresh(p, mu, DecisionMode::fast_then_algebraic);
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    SCOPED_TRACE(::testing::Message() << "piece " << i);
+    const PieceDecision d = fresh.decide(pieces[i]);
+    EXPECT_EQ(d.status, parallel[i].status);
+    EXPECT_EQ(d.point, parallel[i].point);
+    EXPECT_EQ(d.certificate.has_value(), parallel[i].certificate.has_value());
+    if (d.certificate && parallel[i].certificate) EXPECT_EQ(d.certificate->w, parallel[i].certificate->w);
   }
 }
 
