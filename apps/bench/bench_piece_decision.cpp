@@ -1,6 +1,8 @@
 // PieceDecider on the pieces of real combos (all 16 per combo) and of candidate links (all 32 per pair of
 // combos sharing three faces), per bundled object at mu = 1/10: CPU time per piece and the share settled
-// as interior / empty / touching on the fast path and by the algebraic path (counters).
+// as interior / empty / touching on the fast path and by the algebraic path (counters). BM_GraphCold: a new
+// decider deciding every piece of every combo and, as a builder would, every link piece whose two
+// four-face sub-pieces are non-empty (the whole graph's piece work from a cold start).
 #include "core/combos.h"
 #include "core/read_polyhedron.h"
 #include "quadric/piece_decision.h"
@@ -80,11 +82,73 @@ void run(benchmark::State& state, bool links) {
     for (const auto& piece : pieces) decide(piece, false);
   for (const auto& [k, v] : share) state.counters[k] = v / static_cast<double>(pieces.size());
   state.counters["pieces"] = static_cast<double>(pieces.size());
-  state.counters["us_per_piece"] = benchmark::Counter(static_cast<double>(pieces.size()) * 1e-6,
-                                                      benchmark::Counter::kIsIterationInvariantRate |
-                                                          benchmark::Counter::kInvert);
+  state.counters["time_per_piece"] = benchmark::Counter(
+      static_cast<double>(pieces.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.SetLabel(std::string(objects[state.range(0)]) + (links ? " links" : " cells"));
 }
+
+void BM_GraphCold(benchmark::State& state) {
+  const Rational mu(1, 10);
+  const Polyhedron p = read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + objects[state.range(0)]);
+  const std::vector<Combo> combos = enumerate_combos(face_normals(p), mu);
+  // Candidate links: pairs of combos sharing three faces, grouped by the shared triple.
+  std::map<std::array<std::size_t, 3>, std::vector<std::size_t>> by_triple;
+  for (std::size_t c = 0; c < combos.size(); ++c)
+    for (std::size_t skip = 0; skip < 4; ++skip) {
+      std::array<std::size_t, 3> t;
+      for (std::size_t k = 0, j = 0; k < 4; ++k)
+        if (k != skip) t[j++] = combos[c][k];
+      by_triple[t].push_back(c);
+    }
+  std::size_t pieces = 0, links = 0, failed = 0;
+  for (auto _ : state) {
+    pieces = links = failed = 0;
+    const PieceDecider decider(p, mu, DecisionMode::fast_then_algebraic);
+    auto status = [&](const std::vector<PieceFace>& piece) {
+      ++pieces;
+      try {
+        return decider.decide(piece).status;
+      } catch (const std::exception&) {
+        ++failed;
+        return PieceStatus::touching;
+      }
+    };
+    std::vector<std::array<PieceStatus, 16>> cell(combos.size());
+    for (std::size_t c = 0; c < combos.size(); ++c)
+      for (unsigned s = 0; s < 16; ++s) cell[c][s] = status(pattern_piece({combos[c].begin(), combos[c].end()}, s));
+    for (const auto& [triple, members] : by_triple)
+      for (std::size_t i = 0; i < members.size(); ++i)
+        for (std::size_t j = i + 1; j < members.size(); ++j) {
+          ++links;
+          const Combo &a = combos[members[i]], &b = combos[members[j]];
+          std::size_t ea = 0, eb = 0;  // the faces not in the triple
+          for (std::size_t f : a)
+            if (f != triple[0] && f != triple[1] && f != triple[2]) ea = f;
+          for (std::size_t f : b)
+            if (f != triple[0] && f != triple[1] && f != triple[2]) eb = f;
+          const std::vector<std::size_t> faces{triple[0], triple[1], triple[2], ea, eb};
+          for (unsigned s = 0; s < 32; ++s) {
+            const std::vector<PieceFace> piece = pattern_piece(faces, s);
+            auto pattern_in = [&](const Combo& c) {  // the sub-piece's sign pattern in combo order
+              unsigned q = 0;
+              for (std::size_t k = 0; k < 4; ++k)
+                for (const PieceFace& f : piece)
+                  if (f.face == c[k] && f.side == Side::below) q |= 1u << k;
+              return q;
+            };
+            if (cell[members[i]][pattern_in(a)] == PieceStatus::empty || cell[members[j]][pattern_in(b)] == PieceStatus::empty)
+              continue;
+            status(piece);
+          }
+        }
+  }
+  state.counters["combos"] = static_cast<double>(combos.size());
+  state.counters["candidate_links"] = static_cast<double>(links);
+  state.counters["pieces"] = static_cast<double>(pieces);
+  state.counters["failed"] = static_cast<double>(failed);
+  state.SetLabel(objects[state.range(0)]);
+}
+BENCHMARK(BM_GraphCold)->DenseRange(4, 6)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 void BM_CellPieces(benchmark::State& state) { run(state, false); }
 void BM_LinkPieces(benchmark::State& state) { run(state, true); }
