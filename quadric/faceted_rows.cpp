@@ -48,22 +48,17 @@ FacetedRows faceted_rows(const LpFrame& frame, const Polyhedron& polyhedron, std
     if (dot(g, s * n) < 0) g = -g;
     add(g, {RowKind::Type::facet});
   }
-  // Generator x edge planes supporting both sC (g·r >= 0 for every generator, g orthogonal to exactly
-  // one) and F (the edge minimises g).
+  // Generator x edge planes supporting both sC and F (the edge minimises g). A plane through the extreme
+  // ray r_j supports the convex cone sC iff both neighbouring generators lie strictly on its side (a
+  // neighbour on the plane makes it a pyramid facet, listed already).
   for (std::size_t j = 0; j < m; ++j)
     for (std::size_t k = 0; k < corners.size(); ++k) {
       const Vec3d e = corners[(k + 1) % corners.size()] - corners[k];
       Vec3d g = unit(cross(gen[j], e));
-      double lowest = 1;
-      for (std::size_t i = 0; i < m; ++i)
-        if (i != j) lowest = std::min(lowest, dot(g, unit(gen[i])));
-      if (lowest < 0) {
-        g = -g;
-        lowest = 1;
-        for (std::size_t i = 0; i < m; ++i)
-          if (i != j) lowest = std::min(lowest, dot(g, unit(gen[i])));
-      }
-      if (lowest <= kTolerance) continue;  // not in the dual cone, or a pyramid facet already listed
+      const double before = dot(g, unit(gen[(j + m - 1) % m])), after = dot(g, unit(gen[(j + 1) % m]));
+      if (before < 0 && after < 0) g = -g;
+      else if (!(before > 0 && after > 0)) continue;
+      if (std::fmin(std::fabs(before), std::fabs(after)) <= kTolerance) continue;
       const double b = dot(g, corners[k]);
       bool minimal = true;
       for (const Vec3d& v : corners) minimal = minimal && dot(g, v) >= b - kTolerance * (1 + std::fabs(b));

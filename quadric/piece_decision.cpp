@@ -28,22 +28,21 @@ constexpr double kEarlyStop = -1e-6;
 
 std::size_t slot(const PieceFace& p) { return 2 * p.face + (p.side == Side::above ? 0 : 1); }
 
-// One facet count: the double rows of every face and side (cheap, built together), and the exact faceted
-// volumes for the exact LP (costly, built per face and side when first needed).
+// One facet count: per face, side and pyramid kind, the double rows and the exact faceted volume (for the
+// exact LP), each built when first needed.
 class Level {
  public:
   Level(const Polyhedron& polyhedron, const Rational& mu, std::size_t m, const LpFrame& frame)
-      : polyhedron_(&polyhedron), mu_(mu), m_(m), once_(new std::once_flag[4 * polyhedron.faces.size()]),
-        exact_(4 * polyhedron.faces.size()) {
-    for (PyramidKind kind : {PyramidKind::inner, PyramidKind::outer})
-      for (std::size_t f = 0; f < polyhedron.faces.size(); ++f)
-        for (Side s : {Side::above, Side::below})
-          rows_[index(kind)].push_back(faceted_rows(frame, polyhedron, f, s, mu.get_d(), m, kind));
+      : polyhedron_(&polyhedron), frame_(&frame), mu_(mu), mu_d_(mu.get_d()), m_(m),
+        size_(4 * polyhedron.faces.size()), once_(new std::once_flag[2 * size_]), rows_(size_), exact_(size_) {}
+  const FacetedRows& rows(PyramidKind kind, const PieceFace& p) const {
+    const std::size_t i = index(kind, p);
+    std::call_once(once_[i], [&] { rows_[i] = faceted_rows(*frame_, *polyhedron_, p.face, p.side, mu_d_, m_, kind); });
+    return rows_[i];
   }
-  const FacetedRows& rows(PyramidKind kind, const PieceFace& p) const { return rows_[index(kind)][slot(p)]; }
   const FacetedVolume& exact(PyramidKind kind, const PieceFace& p) const {
-    const std::size_t i = 2 * slot(p) + index(kind);
-    std::call_once(once_[i], [&] {
+    const std::size_t i = index(kind, p);
+    std::call_once(once_[size_ + i], [&] {
       exact_[i] = faceted_volume(*polyhedron_, p.face, p.side,
                                  faceted_pyramid(polyhedron_->faces[p.face].normal, mu_, m_, kind));
     });
@@ -51,12 +50,16 @@ class Level {
   }
 
  private:
-  static std::size_t index(PyramidKind kind) { return kind == PyramidKind::inner ? 0 : 1; }
+  static std::size_t index(PyramidKind kind, const PieceFace& p) {
+    return 2 * slot(p) + (kind == PyramidKind::inner ? 0 : 1);
+  }
   const Polyhedron* polyhedron_;
+  const LpFrame* frame_;
   Rational mu_;
-  std::size_t m_;
-  std::array<std::vector<FacetedRows>, 2> rows_;
+  double mu_d_;
+  std::size_t m_, size_;
   std::unique_ptr<std::once_flag[]> once_;
+  mutable std::vector<FacetedRows> rows_;
   mutable std::vector<FacetedVolume> exact_;
 };
 
