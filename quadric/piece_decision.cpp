@@ -17,7 +17,7 @@
 namespace regrasp {
 namespace {
 
-constexpr std::size_t kFacetCounts[] = {8, 16, 32, 64};
+constexpr std::size_t kFacetCounts[] = {8, 16, 32, 64, 256, 1024};
 constexpr std::size_t kLevels = std::size(kFacetCounts);
 // Routing thresholds on the LP's t' (object scaled into [-1, 1]^3): which certificate to try. They
 // decide nothing: a wrong route only costs a failed verification.
