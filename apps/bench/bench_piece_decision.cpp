@@ -25,7 +25,7 @@ constexpr std::size_t kMaxLinks = 64;
 
 struct Workload {
   Polyhedron polyhedron;
-  std::vector<std::vector<PieceFace>> cell_pieces, link_pieces;
+  std::vector<std::vector<PieceFace>> cell_pieces, link_pieces, meeting_pieces;
 };
 
 std::vector<PieceFace> pattern_piece(const std::vector<std::size_t>& faces, unsigned pattern) {
@@ -43,7 +43,16 @@ const Workload& workload(int i, const Rational& mu) {
   const std::vector<Combo> combos = enumerate_combos(face_normals(w.polyhedron), mu);
   const std::size_t step = std::max<std::size_t>(1, combos.size() / kMaxCombos);
   for (std::size_t c = 0; c < combos.size(); c += step)
-    for (unsigned s = 0; s < 16; ++s) w.cell_pieces.push_back(pattern_piece({combos[c].begin(), combos[c].end()}, s));
+    for (unsigned s = 0; s < 16; ++s) {
+      w.cell_pieces.push_back(pattern_piece({combos[c].begin(), combos[c].end()}, s));
+      // Where two pieces of the cell differing in face k's side meet: face k on both sides.
+      for (std::size_t k = 0; k < 4; ++k)
+        if (!((s >> k) & 1)) {
+          std::vector<PieceFace> meet = w.cell_pieces.back();
+          meet.push_back({combos[c][k], Side::below});
+          w.meeting_pieces.push_back(std::move(meet));
+        }
+    }
   // Candidate links: consecutive combos (lexicographic) sharing their first three faces.
   std::size_t links = 0;
   for (std::size_t c = 0; c + 1 < combos.size() && links < kMaxLinks; c += 7) {
@@ -55,10 +64,13 @@ const Workload& workload(int i, const Rational& mu) {
   return cache.emplace(i, std::move(w)).first->second;
 }
 
-void run(benchmark::State& state, bool links) {
+enum class Kind { cells, links, meetings };
+
+void run(benchmark::State& state, Kind kind) {
   const Rational mu(1, 10);
   const Workload& w = workload(static_cast<int>(state.range(0)), mu);
-  const std::vector<std::vector<PieceFace>>& pieces = links ? w.link_pieces : w.cell_pieces;
+  const std::vector<std::vector<PieceFace>>& pieces =
+      kind == Kind::cells ? w.cell_pieces : kind == Kind::links ? w.link_pieces : w.meeting_pieces;
   if (pieces.empty()) {
     state.SkipWithError("no pieces");
     return;
@@ -84,7 +96,8 @@ void run(benchmark::State& state, bool links) {
   state.counters["pieces"] = static_cast<double>(pieces.size());
   state.counters["time_per_piece"] = benchmark::Counter(
       static_cast<double>(pieces.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-  state.SetLabel(std::string(objects[state.range(0)]) + (links ? " links" : " cells"));
+  state.SetLabel(std::string(objects[state.range(0)]) +
+                 (kind == Kind::cells ? " cells" : kind == Kind::links ? " links" : " meetings"));
 }
 
 void BM_GraphCold(benchmark::State& state) {
@@ -150,10 +163,14 @@ void BM_GraphCold(benchmark::State& state) {
 }
 BENCHMARK(BM_GraphCold)->DenseRange(4, 6)->Unit(benchmark::kMillisecond)->Iterations(2);
 
-void BM_CellPieces(benchmark::State& state) { run(state, false); }
-void BM_LinkPieces(benchmark::State& state) { run(state, true); }
+void BM_CellPieces(benchmark::State& state) { run(state, Kind::cells); }
+void BM_LinkPieces(benchmark::State& state) { run(state, Kind::links); }
+// Two pieces of a cell differing in one face's side meet iff this piece (that face on both sides) is not
+// empty (SPEC §4): the builder's component count.
+void BM_MeetingPieces(benchmark::State& state) { run(state, Kind::meetings); }
 BENCHMARK(BM_CellPieces)->DenseRange(0, std::size(objects) - 1)->Unit(benchmark::kMillisecond)->MinTime(0.2);
 BENCHMARK(BM_LinkPieces)->DenseRange(0, std::size(objects) - 1)->Unit(benchmark::kMillisecond)->MinTime(0.2);
+BENCHMARK(BM_MeetingPieces)->DenseRange(0, std::size(objects) - 1)->Unit(benchmark::kMillisecond)->MinTime(0.2);
 
 }  // namespace
 
