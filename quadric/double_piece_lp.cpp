@@ -4,7 +4,8 @@
 // right-hand side -1). It is dual feasible when y = M^-T (0, 0, 0, -1) >= 0; its vertex z = M^-1 b is
 // then an upper bound on t*. Each step brings in the most violated row r and drops the basis row that
 // keeps y >= 0 (ratio test on alpha = M^-T A_r); t decreases until every row holds. The start is the
-// row t <= 1 with three rows of independent a: y = (1, 0, 0, 0), feasible.
+// row t <= 1 with three rows of independent a: y = (1, 0, 0, 0), feasible. The inverse is updated in
+// product form and recomputed every kRefactor steps and before any answer.
 #include "quadric/double_piece_lp.h"
 
 #include <cmath>
@@ -20,6 +21,7 @@ constexpr double kFeasibility = 1e-12;  // a row counts as satisfied at slack >=
 constexpr double kPivot = 1e-11;        // smallest usable alpha_k in the ratio test
 constexpr double kSingular = 1e-13;     // smallest pivot in the basis inverse
 constexpr int kMaxSteps = 500;
+constexpr int kRefactor = 8;  // basis updates between fresh inversions
 
 // M^-1 by Gauss-Jordan with partial pivoting; false if M is (numerically) singular.
 bool invert(Mat4 m, Mat4& inv) {
@@ -85,17 +87,21 @@ DoubleLpSolution solve_piece_lp(std::span<const LpRow> rows, double stop_below) 
   std::array<int, 4> basis;
   if (!start_basis(rows, basis)) return out;
   const int n = static_cast<int>(rows.size());
+  Mat4 inv;
+  int updates = kRefactor;  // product-form updates since the last inversion; forces one now
   for (int step = 0; step < kMaxSteps; ++step) {
-    Mat4 m, inv;
-    for (int k = 0; k < 4; ++k) m[k] = row_vector(rows, basis[k]);
-    if (!invert(m, inv)) return out;
+    if (updates >= kRefactor) {
+      Mat4 m;
+      for (int k = 0; k < 4; ++k) m[k] = row_vector(rows, basis[k]);
+      if (!invert(m, inv)) return out;
+      updates = 0;
+    }
     // z = M^-1 b and y = M^-T (0, 0, 0, -1), i.e. y_k = -(M^-1)_{3k}.
     Vec4 z{};
     for (int i = 0; i < 4; ++i)
       for (int k = 0; k < 4; ++k) z[i] += inv[i][k] * rhs(rows, basis[k]);
     Vec4 y;
     for (int k = 0; k < 4; ++k) y[k] = -inv[3][k];
-    if (z[3] < stop_below) return {true, true, z[3], {z[0], z[1], z[2]}, basis, y};
     // The most violated row.
     int entering = -1;
     double worst = -kFeasibility;
@@ -104,23 +110,34 @@ DoubleLpSolution solve_piece_lp(std::span<const LpRow> rows, double stop_below) 
       const double slack = r.a[0] * z[0] + r.a[1] * z[1] + r.a[2] * z[2] - z[3] - r.b;
       if (slack < worst) worst = slack, entering = h;
     }
-    if (entering < 0) {
-      out = {true, false, z[3], {z[0], z[1], z[2]}, basis, y};
-      return out;
+    const bool stop = z[3] < stop_below;
+    if (entering < 0 || stop) {
+      if (updates > 0) {  // answer from a fresh inverse only
+        updates = kRefactor;
+        continue;
+      }
+      return {true, stop && entering >= 0, z[3], {z[0], z[1], z[2]}, basis, y};
     }
     // alpha = M^-T A_r: A_r = sum_k alpha_k A_{B_k}.
     const Vec4 ar = row_vector(rows, entering);
+    Vec4 alpha{};
     int leaving = -1;
     double ratio = 0;
     for (int k = 0; k < 4; ++k) {
-      double alpha = 0;
-      for (int i = 0; i < 4; ++i) alpha += inv[i][k] * ar[i];
-      if (alpha <= kPivot) continue;
-      const double q = std::fmax(y[k], 0.0) / alpha;
+      for (int i = 0; i < 4; ++i) alpha[k] += inv[i][k] * ar[i];
+      if (alpha[k] <= kPivot) continue;
+      const double q = std::fmax(y[k], 0.0) / alpha[k];
       if (leaving < 0 || q < ratio) ratio = q, leaving = k;
     }
     if (leaving < 0) return out;  // the LP is always feasible: only rounding gets here
     basis[leaving] = entering;
+    // Row `leaving` of M becomes A_r: (M')^-1 = M^-1 - (M^-1 e_l)(alpha - e_l)^T / alpha_l (Sherman-Morrison).
+    const double pivot = alpha[leaving];
+    for (int i = 0; i < 4; ++i) {
+      const double f = inv[i][leaving] / pivot;
+      for (int k = 0; k < 4; ++k) inv[i][k] -= f * (alpha[k] - (k == leaving ? 1.0 : 0.0));
+    }
+    ++updates;
   }
   return out;
 }
