@@ -10,6 +10,7 @@
 #include "quadric/faceted_volume.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -80,6 +81,31 @@ Region patch_region(const Patch& patch) {
   return r;
 }
 
+// Rationals lo ≤ √q ≤ hi, hi − lo ≤ 2^-40 / den(q), for rational q ≥ 0.
+std::pair<Rational, Rational> sqrt_bracket(const Rational& q) {
+  Integer n = q.get_num() * q.get_den(), r;
+  mpz_mul_2exp(n.get_mpz_t(), n.get_mpz_t(), 80);
+  mpz_sqrt(r.get_mpz_t(), n.get_mpz_t());
+  Integer scale = q.get_den();
+  mpz_mul_2exp(scale.get_mpz_t(), scale.get_mpz_t(), 40);
+  return {Rational(r) / Rational(scale), Rational(r + 1) / Rational(scale)};
+}
+
+// Strip k lies on the irrational plane (x − v)·m = mu|e| h' (h' = s(x − v)·N ≥ 0 on it): between the
+// rational planes with |e| replaced by bounds lo ≤ |e| ≤ hi. Makes the pruning LPs selective.
+Region strip_region(const PieceBoundary& b, std::size_t k) {
+  Region r = patch_region(b.strips[k]);
+  const std::size_t n = b.vertices.size();
+  const Vec3q& v = b.vertices[k];
+  const Vec3q e = b.vertices[(k + 1) % n] - v;
+  const Vec3q m = cross(b.normal, e);
+  const Rational s(static_cast<int>(b.side));
+  const auto [lo, hi] = sqrt_bracket(dot(e, e));
+  add_bound(r, affine(m - b.mu * lo * s * b.normal, v));
+  add_bound(r, affine(b.mu * hi * s * b.normal - m, v));
+  return r;
+}
+
 Region curve_region(const BoundaryCurve& curve) {
   Region r;
   for (const Quadric& l : curve.bounds) add_bound(r, l);
@@ -119,16 +145,17 @@ bool cylinder_along(const Quadric& q, const Vec3q& e) {
   return sgn(dot(q.b, e)) == 0;
 }
 
-// For two cylinders along the line L = p + t e, both containing L: the restrictions to the plane
-// p + s u + t w (u, w ⊥ e) are binary forms of degree ≤ 2 without constant term; {Q1 = Q2 = 0} = L
-// exactly iff they have no common linear factor over C (their resultant is non-zero).
-bool meet_exactly_in_line(const Quadric& q1, const Quadric& q2, const Vec3q& p, const Vec3q& e) {
-  const Vec3q u = cross(e, Vec3q{Rational(1), Rational(0), Rational(0)}).x == 0 &&
-                          cross(e, Vec3q{Rational(1), Rational(0), Rational(0)}).y == 0 &&
-                          cross(e, Vec3q{Rational(1), Rational(0), Rational(0)}).z == 0
-                      ? cross(e, Vec3q{Rational(0), Rational(1), Rational(0)})
-                      : cross(e, Vec3q{Rational(1), Rational(0), Rational(0)});
-  const Vec3q w = cross(e, u);
+// Two vectors spanning the plane orthogonal to d ≠ 0.
+std::array<Vec3q, 2> orthogonal_basis(const Vec3q& d) {
+  const Vec3q x{Rational(1), Rational(0), Rational(0)}, y{Rational(0), Rational(1), Rational(0)};
+  const Vec3q u = cross(d, x) == Vec3q{} ? cross(d, y) : cross(d, x);
+  return {u, cross(d, u)};
+}
+
+// Q1, Q2 restricted to the plane p + s u + t w, when both vanish at p and are there binary forms of
+// degree ≤ 2 without constant term (homogeneous, or linear): true iff they have no common zero but
+// (0, 0) over C, i.e. no common linear factor (their resultant is non-zero).
+bool no_common_zero(const Quadric& q1, const Quadric& q2, const Vec3q& p, const Vec3q& u, const Vec3q& w) {
   struct Form {
     Rational a, b, c, d, f;  // a s² + b st + c t² + d s + f t
   };
@@ -145,20 +172,33 @@ bool meet_exactly_in_line(const Quadric& q1, const Quadric& q2, const Vec3q& p, 
   };
   const Form f1 = form(q1), f2 = form(q2);
   auto linear = [](const Form& f) { return sgn(f.a) == 0 && sgn(f.b) == 0 && sgn(f.c) == 0; };
-  auto homogeneous_quadratic = [](const Form& f) { return sgn(f.d) == 0 && sgn(f.f) == 0; };
-  if (linear(f1) && linear(f2)) return sgn(f1.d * f2.f - f1.f * f2.d) != 0;
+  auto quadratic = [](const Form& f) { return sgn(f.d) == 0 && sgn(f.f) == 0; };
   auto linear_quadratic = [](const Form& l, const Form& q) {
-    // the zero direction (s, t) = (f, −d) of the linear form, in the quadratic form
+    // the quadratic form at the zero direction (s, t) = (f, −d) of the linear one
     return sgn(q.a * l.f * l.f - q.b * l.f * l.d + q.c * l.d * l.d) != 0;
   };
-  if (linear(f1) && homogeneous_quadratic(f2)) return linear_quadratic(f1, f2);
-  if (linear(f2) && homogeneous_quadratic(f1)) return linear_quadratic(f2, f1);
-  if (homogeneous_quadratic(f1) && homogeneous_quadratic(f2)) {
+  if (linear(f1) && linear(f2)) return sgn(f1.d * f2.f - f1.f * f2.d) != 0;
+  if (linear(f1) && quadratic(f2)) return linear_quadratic(f1, f2);
+  if (linear(f2) && quadratic(f1)) return linear_quadratic(f2, f1);
+  if (quadratic(f1) && quadratic(f2)) {
     const Rational r = (f1.a * f2.c - f2.a * f1.c) * (f1.a * f2.c - f2.a * f1.c) -
                        (f1.a * f2.b - f2.a * f1.b) * (f1.b * f2.c - f2.b * f1.c);
     return sgn(r) != 0;
   }
   return false;
+}
+
+// For two cylinders along the line L = p + t e, both containing L: {Q1 = Q2 = 0} = L exactly iff their
+// cross-sections have no common zero but L's point.
+bool meet_exactly_in_line(const Quadric& q1, const Quadric& q2, const Vec3q& p, const Vec3q& e) {
+  const auto [u, w] = orthogonal_basis(e);
+  return no_common_zero(q1, q2, p, u, w);
+}
+
+// Q is a cone (or plane, or plane pair) with vertex v: Q(v + y) is homogeneous in y.
+bool homogeneous_about(const Quadric& q, const Vec3q& v) {
+  if (sgn(q(v)) != 0) return false;
+  return q.is_affine() || q.gradient(v) == Vec3q{};
 }
 
 // ---- Generic directions (papers/exact-method.md §2, G1–G3) ---------------------------------------------
@@ -282,11 +322,11 @@ struct PieceWork {
     };
     for (std::size_t i = 0; i < factors.size(); ++i) {
       const PieceBoundary& b = *bounds[i];
-      std::vector<const Patch*> patches = {&b.face_patch};
-      for (const Patch& p : b.strips) patches.push_back(&p);
-      for (const Patch& p : b.cones) patches.push_back(&p);
-      for (const Patch* p : patches) {
-        Region r = patch_region(*p);
+      std::vector<std::pair<const Patch*, Region>> patches;
+      patches.emplace_back(&b.face_patch, patch_region(b.face_patch));
+      for (std::size_t k = 0; k < b.strips.size(); ++k) patches.emplace_back(&b.strips[k], strip_region(b, k));
+      for (const Patch& p : b.cones) patches.emplace_back(&p, patch_region(p));
+      for (auto& [p, r] : patches) {
         if (!may_meet({&r})) continue;
         const Quadric q = normalised(p->surface);
         const std::string k = key(q);
@@ -303,6 +343,10 @@ struct PieceWork {
 
   // Adds the candidate to in_piece when no factor places it outside.
   bool consider(const Candidate& x) {
+    if (x.rational && std::any_of(in_piece.begin(), in_piece.end(), [&](const Candidate& y) {
+          return y.rational && *y.rational == *x.rational;
+        }))
+      return true;  // known
     for (const PieceBoundary* b : bounds)
       if (locate_in_piece(*b, [&](const Quadric& q) { return x.sign(q); }) == Location::outside) return false;
     in_piece.push_back(x);
@@ -321,6 +365,22 @@ struct PieceWork {
           return true;
       }
     }
+    return false;
+  }
+
+  // A vertex of the piece's faces about which both surfaces are homogeneous: their common curve is a
+  // union of lines through it (papers/exact-method.md §4, shared apexes).
+  std::optional<Vec3q> common_apex(const Surface& a, const Surface& b) const {
+    for (const PieceBoundary* f : bounds)
+      for (const Vec3q& v : f->vertices)
+        if (homogeneous_about(a.q, v) && homogeneous_about(b.q, v)) return v;
+    return std::nullopt;
+  }
+
+  bool common_apex3(const Surface& a, const Surface& b, const Surface& c) const {
+    for (const PieceBoundary* f : bounds)
+      for (const Vec3q& v : f->vertices)
+        if (homogeneous_about(a.q, v) && homogeneous_about(b.q, v) && homogeneous_about(c.q, v)) return true;
     return false;
   }
 
@@ -412,6 +472,7 @@ struct PieceWork {
           const Surface &sa = surfaces[a], &sb = surfaces[b], &sc = surfaces[c];
           if (sc.face == sa.face || sc.face == sb.face) continue;
           if (structural_pair(sa, sc) || structural_pair(sb, sc)) continue;  // their points are C1 points
+          if (common_apex3(sa, sb, sc)) continue;  // only the apex, a corner (C0), or common lines (§4)
           if (!may_meet_triple(sa, sb, sc)) continue;
           try {
             for (AlgebraicPoint& x : intersect(sa.q, sb.q, sc.q)) consider(algebraic_candidate(std::move(x)));
@@ -475,6 +536,12 @@ struct PieceWork {
         const Surface &sa = surfaces[a], &sb = surfaces[b];
         if (sa.face == sb.face || structural_pair(sa, sb) || !may_meet_pair(sa, sb)) continue;
         if (share_component(sa.q, sb.q)) continue;  // §4: a common plane adds no critical point
+        if (const auto v = common_apex(sa, sb)) {
+          // lines through v: no critical point of c unless c is orthogonal to one (G5)
+          const auto [u, w] = orthogonal_basis(c);
+          if (!no_common_zero(sa.q, sb.q, *v, u, w)) return false;
+          continue;
+        }
         try {
           for (AlgebraicPoint& x : critical_points(c, sa.q, sb.q)) consider(algebraic_candidate(std::move(x)));
         } catch (const PositiveDimensional&) {
@@ -494,6 +561,7 @@ struct PieceWork {
         const Surface &sa = surfaces[a], &sb = surfaces[b];
         if (sa.face == sb.face || structural_pair(sa, sb) || !may_meet_pair(sa, sb)) continue;
         if (level_plane(sa.q) || level_plane(sb.q) || share_component(sa.q, sb.q)) continue;
+        if (common_apex(sa, sb)) continue;  // lines through the apex: their ends are C0–C3 points
         try {
           for (AlgebraicPoint& x : critical_points(c, sa.q, sb.q)) consider(algebraic_candidate(std::move(x)));
         } catch (const PositiveDimensional&) {
@@ -592,6 +660,97 @@ struct PieceWork {
     return x.sign(d) < 0;
   }
 
+  // SPEC §3's two-face certificate of faces sharing a vertex or an edge: w_i = w, w_j = −w with
+  // w = ±(N_i + t N_j) (or ±N_j). The admissible t form a union of intervals bounded by the roots of the
+  // polar-cone quadratics; candidates are their rational roots and rational points between the roots
+  // (located in doubles: a filter only, check_dual_certificate decides).
+  std::optional<DualCertificate> pair_certificate(const std::vector<PieceFace>& piece) const {
+    const Rational mu2 = impl.mu * impl.mu;
+    for (std::size_t i = 0; i < piece.size(); ++i)
+      for (std::size_t j = i + 1; j < piece.size(); ++j) {
+        if (piece[i].face == piece[j].face) continue;
+        const PieceBoundary &bi = impl.boundary(piece[i]), &bj = impl.boundary(piece[j]);
+        const bool share = std::any_of(bi.vertices.begin(), bi.vertices.end(), [&](const Vec3q& v) {
+          return std::find(bj.vertices.begin(), bj.vertices.end(), v) != bj.vertices.end();
+        });
+        if (!share) continue;
+        const Vec3q &Ni = bi.normal, &Nj = bj.normal;
+        // (1+mu²)(w·N)² − mu²|w|²|N|² as c0 + c1 t + c2 t², for N = Ni, Nj.
+        std::vector<Rational> roots_exact;
+        std::vector<double> roots;
+        for (const Vec3q* N : {&Ni, &Nj}) {
+          const Rational a = dot(Ni, *N), b = dot(Nj, *N), nn = dot(*N, *N);
+          const Rational c0 = (1 + mu2) * a * a - mu2 * dot(Ni, Ni) * nn;
+          const Rational c1 = (1 + mu2) * 2 * a * b - mu2 * 2 * dot(Ni, Nj) * nn;
+          const Rational c2 = (1 + mu2) * b * b - mu2 * dot(Nj, Nj) * nn;
+          if (sgn(b) != 0) roots_exact.push_back(-a / b);  // the linear condition's root, w·N = 0
+          if (sgn(c2) == 0) {
+            if (sgn(c1) != 0) roots_exact.push_back(-c0 / c1);
+            continue;
+          }
+          const Rational disc = c1 * c1 - 4 * c2 * c0;
+          if (sgn(disc) < 0) continue;
+          if (mpz_perfect_square_p(disc.get_num_mpz_t()) && mpz_perfect_square_p(disc.get_den_mpz_t())) {
+            Integer rn, rd;
+            mpz_sqrt(rn.get_mpz_t(), disc.get_num_mpz_t());
+            mpz_sqrt(rd.get_mpz_t(), disc.get_den_mpz_t());
+            const Rational r = Rational(rn) / Rational(rd);
+            for (const Rational& sq : {r, Rational(-r)}) roots_exact.push_back((-c1 + sq) / (2 * c2));
+          } else {
+            const double sd = std::sqrt(disc.get_d());
+            for (double sq : {sd, -sd}) roots.push_back((-c1.get_d() + sq) / (2 * c2.get_d()));
+          }
+        }
+        for (const Rational& r : roots_exact) roots.push_back(r.get_d());
+        std::sort(roots.begin(), roots.end());
+        std::vector<Rational> ts = roots_exact;
+        for (std::size_t k = 0; k + 1 < roots.size(); ++k) ts.push_back(Rational((roots[k] + roots[k + 1]) / 2));
+        if (!roots.empty()) {
+          ts.push_back(Rational(roots.front() - 1));
+          ts.push_back(Rational(roots.back() + 1));
+        }
+        std::vector<Vec3q> ws = {Nj, -Nj};
+        for (const Rational& t : ts)
+          for (int sign : {1, -1}) ws.push_back(Rational(sign) * (Ni + t * Nj));
+        for (const Vec3q& w : ws) {
+          if (w == Vec3q{}) continue;
+          DualCertificate c{std::vector<Vec3q>(piece.size())};
+          c.w[i] = w;
+          c.w[j] = -w;
+          const DualCheck check = check_dual_certificate(impl.polyhedron, impl.mu, piece, c);
+          if (check != DualCheck::invalid) return c;
+        }
+      }
+    return std::nullopt;
+  }
+
+  // A rational dual certificate with sigma = 0: a face listed on both sides (S ⊂ P+ ∩ P− = F, with
+  // w_+ = −N, w_− = N), two faces sharing a vertex or edge, or the outer faceted LP.
+  std::optional<DualCertificate> no_interior_certificate(const std::vector<PieceFace>& piece) const {
+    for (std::size_t i = 0; i < piece.size(); ++i)
+      for (std::size_t j = 0; j < piece.size(); ++j)
+        if (piece[i].face == piece[j].face && piece[i].side == Side::above && piece[j].side == Side::below) {
+          DualCertificate c{std::vector<Vec3q>(piece.size())};
+          c.w[i] = -impl.polyhedron.faces[piece[i].face].normal;
+          c.w[j] = impl.polyhedron.faces[piece[i].face].normal;
+          if (check_dual_certificate(impl.polyhedron, impl.mu, piece, c) == DualCheck::proves_no_interior) return c;
+        }
+    if (auto c = pair_certificate(piece)) return c;
+    return outer_certificate(DualCheck::proves_no_interior, piece);
+  }
+
+  // Indices into the deduplicated factors → indices into the caller's piece.
+  std::array<std::size_t, 2> piece_indices(const std::array<std::size_t, 2>& t, const std::vector<PieceFace>& piece) const {
+    std::array<std::size_t, 2> idx{};
+    for (int k = 0; k < 2; ++k)
+      for (std::size_t i = 0; i < piece.size(); ++i)
+        if (piece[i].face == factors[t[k]].face && piece[i].side == factors[t[k]].side) {
+          idx[k] = i;
+          break;
+        }
+    return idx;
+  }
+
   // SPEC §3's dual certificate from the outer faceted pieces, facet counts increasing; `want` is
   // proves_empty or proves_no_interior.
   std::optional<DualCertificate> outer_certificate(DualCheck want, const std::vector<PieceFace>& piece) const {
@@ -614,23 +773,48 @@ PieceDecision AlgebraicPieceDecider::Impl::decide(const std::vector<PieceFace>& 
   PieceWork work(*this, piece);
   PieceDecision out;
   out.path = DecisionPath::algebraic;
-  work.collect_surfaces();
-  // The direction-free candidates, cheapest first; a verified interior point ends the search early.
-  auto found_interior = [&] {
+  auto set_witness = [&](const Candidate& x) {
+    out.point.reset();
+    out.algebraic_point.reset();
+    if (x.rational)
+      out.point = x.rational;
+    else if (auto r = x.algebraic->rational())
+      out.point = r;
+    else
+      out.algebraic_point = x.algebraic->data();
+  };
+  // A rational certificate of no interior (sigma = 0), looked for once S is known to be non-empty.
+  std::optional<std::optional<DualCertificate>> flat;
+  auto flat_certificate = [&]() -> const std::optional<DualCertificate>& {
+    if (!flat) flat = work.no_interior_certificate(piece);
+    return *flat;
+  };
+  // After each stage: an interior witness, or a point of S with a certificate of no interior, settles S.
+  auto settled = [&] {
+    if (work.in_piece.empty()) return false;
     if (auto x = work.interior_witness()) {
       out.status = PieceStatus::interior;
       out.point = x;
       return true;
     }
+    if (const auto& c = flat_certificate()) {
+      out.status = PieceStatus::touching;
+      out.certificate = c;
+      const auto r = std::find_if(work.in_piece.begin(), work.in_piece.end(),
+                                  [](const Candidate& x) { return x.rational.has_value(); });
+      set_witness(r != work.in_piece.end() ? *r : work.in_piece.front());
+      return true;
+    }
     return false;
   };
+  work.collect_surfaces();
   work.corner_candidates();
   work.edge_candidates();
-  if (found_interior()) return out;
+  if (settled()) return out;
   work.ray_candidates();
-  if (found_interior()) return out;
+  if (settled()) return out;
   work.triple_candidates();
-  if (found_interior()) return out;
+  if (settled()) return out;
 
   std::vector<Vec3q> used;  // directions whose critical points are in work.in_piece
   for (const Vec3q& c : direction_list()) {
@@ -642,7 +826,7 @@ PieceDecision AlgebraicPieceDecider::Impl::decide(const std::vector<PieceFace>& 
     }
     used.push_back(c);
     if (work.in_piece.empty()) break;  // the theorem: S is empty
-    if (found_interior()) return out;
+    if (settled()) return out;
     if (used.size() == 1 && work.level_along(c)) break;  // min = max of c over S: S planar
     if (used.size() == 3) break;
   }
@@ -653,62 +837,23 @@ PieceDecision AlgebraicPieceDecider::Impl::decide(const std::vector<PieceFace>& 
     out.certificate = work.outer_certificate(DualCheck::proves_empty, piece);
     return out;
   }
-  // Non-empty without an interior witness: prove that S has no interior.
+  // Non-empty, no interior witness, no rational certificate: a tangency, or the level test.
   out.status = PieceStatus::touching;
-  const auto rational = std::find_if(work.in_piece.begin(), work.in_piece.end(),
-                                     [](const Candidate& x) { return x.rational.has_value(); });
-  const Candidate& witness = rational != work.in_piece.end() ? *rational : work.in_piece.front();
-  if (witness.rational)
-    out.point = witness.rational;
-  else
-    out.algebraic_point = witness.algebraic->data();
-
-  bool proved = false;
-  // A face listed on both sides: S ⊂ P+ ∩ P− = F, with w_+ = −N, w_− = N.
-  for (std::size_t i = 0; i < piece.size() && !proved; ++i)
-    for (std::size_t j = 0; j < piece.size() && !proved; ++j)
-      if (piece[i].face == piece[j].face && piece[i].side == Side::above && piece[j].side == Side::below) {
-        DualCertificate c{std::vector<Vec3q>(piece.size())};
-        c.w[i] = -polyhedron.faces[piece[i].face].normal;
-        c.w[j] = polyhedron.faces[piece[i].face].normal;
-        if (check_dual_certificate(polyhedron, mu, piece, c) == DualCheck::proves_no_interior) {
-          out.certificate = c;
-          proved = true;
-        }
-      }
-  if (!proved)
-    if (auto c = work.outer_certificate(DualCheck::proves_no_interior, piece)) {
-      out.certificate = c;
-      proved = true;
-    }
-  for (const Candidate& x : work.in_piece) {
+  for (const Candidate& x : work.in_piece)
     if (auto t = work.tangency_at(x)) {
-      // the tangency's point is the witness
-      out.point.reset();
-      out.algebraic_point.reset();
-      if (x.rational)
-        out.point = x.rational;
-      else
-        out.algebraic_point = x.algebraic->data();
-      // factor indices of the deduplicated list → indices into the caller's piece
-      std::array<std::size_t, 2> idx{};
-      for (int k = 0; k < 2; ++k)
-        for (std::size_t i = 0; i < piece.size(); ++i)
-          if (piece[i].face == work.factors[(*t)[k]].face && piece[i].side == work.factors[(*t)[k]].side) {
-            idx[k] = i;
-            break;
-          }
-      out.tangency = idx;
-      proved = true;
-      break;
+      set_witness(x);
+      out.tangency = work.piece_indices(*t, piece);
+      return out;
     }
+  // Every point of S found for the first direction has the same c·x: min = max of c over S.
+  if (work.level_along(used.front())) {
+    const auto r = std::find_if(work.in_piece.begin(), work.in_piece.end(),
+                                [](const Candidate& x) { return x.rational.has_value(); });
+    set_witness(r != work.in_piece.end() ? *r : work.in_piece.front());
+    return out;
   }
-  // The level test: every point of S found for the first direction has the same c·x (min = max).
-  if (!proved && work.level_along(used.front())) proved = true;
-  if (!proved)
-    throw std::runtime_error("AlgebraicPieceDecider: " + describe(piece) +
-                             " is non-empty, but neither an interior point nor a proof of no interior was found");
-  return out;
+  throw std::runtime_error("AlgebraicPieceDecider: " + describe(piece) +
+                           " is non-empty, but neither an interior point nor a proof of no interior was found");
 }
 
 namespace {
