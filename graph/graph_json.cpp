@@ -284,7 +284,8 @@ class Reader {
       p.point = witness(v["point"], path(where, "point"));
       if (!p.point) fail(path(where, "point"), "expected an array of three rational strings");
     }
-    if (v.contains("algebraic_point")) p.algebraic_point = algebraic_point(v["algebraic_point"], path(where, "algebraic_point"));
+    if (v.contains("algebraic_point"))
+      p.algebraic_point = algebraic_point(v["algebraic_point"], path(where, "algebraic_point"));
     if (v.contains("dual")) {
       const json& dual = array(v, "dual", where);
       std::string here = path(where, "dual");

@@ -33,7 +33,9 @@ SwitchingGraph certified_graph() {
   g.mu = Rational(1, 5);
   g.method.name = "exact";
   g.combos = {{0, 1, 2, 3}, {0, 1, 2, 4}};
-  Cell a{CellStatus::touching, std::nullopt, 1};
+  Cell a;
+  a.status = CellStatus::touching;
+  a.components = 1;
   PieceCertificate touching{"++--", CellStatus::touching, Vec3q{0, 0, 0}, std::nullopt,
                             {Vec3q{0, 0, 1}, Vec3q{0, 0, -1}, Vec3q{}, Vec3q{}}, std::nullopt, "fast"};
   PieceCertificate tangent{"+-+-", CellStatus::touching, std::nullopt, sqrt2_point(), {},
@@ -44,10 +46,13 @@ SwitchingGraph certified_graph() {
   a.pieces = {touching, tangent, empty};
   a.geometry = CellGeometry{{sqrt2_point(), sqrt2_point()}, {"-1.5", "0", "2"}, {"1.25", "3", "4.000001"}};
   g.cells[{0, 1, 2, 3}] = a;
-  Cell b{CellStatus::interior, Vec3q{1, 2, 3}, 1};
+  Cell b;
+  b.witness = Vec3q{1, 2, 3};
+  b.components = 1;
   b.pieces = {PieceCertificate{"+++-", CellStatus::interior, Vec3q{1, 2, 3}, std::nullopt, {}, std::nullopt, ""}};
   g.cells[{0, 1, 2, 4}] = b;
-  Link link{CellStatus::empty, std::nullopt};
+  Link link;
+  link.status = CellStatus::empty;
   link.pieces = {PieceCertificate{"+-+-+", CellStatus::empty, std::nullopt, std::nullopt,
                                   {Vec3q{1, 0, 0}, Vec3q{-1, 0, 0}, Vec3q{}, Vec3q{}, Vec3q{}}, std::nullopt, "fast"}};
   g.links[make_link_key({0, 1, 2, 3}, {0, 1, 2, 4})] = link;
@@ -109,7 +114,7 @@ TEST(GraphJsonCertificates, FilesWithoutCertificatesKeepTheirBytes) {
   g.mu = Rational(1, 5);
   g.method.name = "sampling";
   g.combos = {{0, 1, 2, 3}};
-  g.cells[{0, 1, 2, 3}] = Cell{CellStatus::interior, Vec3q{Rational(1, 2), 0, -1}, std::nullopt};
+  g.cells[{0, 1, 2, 3}].witness = Vec3q{Rational(1, 2), 0, -1};
   update_counts(g);
   g.timing = {{"total", 0.5}};
   EXPECT_EQ(switching_graph_json(g),

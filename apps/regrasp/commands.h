@@ -12,5 +12,7 @@ void add_combos_command(CLI::App& app);
 void add_graph_command(CLI::App& app);
 // regrasp compare REF.json OTHER.json... [--report DIR] (compare_command.cpp)
 void add_compare_command(CLI::App& app);
+// regrasp check OBJECT graph.json: the independent verifier (check_command.cpp)
+void add_check_command(CLI::App& app);
 
 }  // namespace regrasp::cli
