@@ -7,6 +7,7 @@
 #include "quadric/basis_certificate.h"
 #include "quadric/certificate_filter.h"
 #include "quadric/certificate_search.h"
+#include "quadric/edge_certificate.h"
 #include "quadric/faceted_rows.h"
 #include "quadric/lp_frame.h"
 #include "quadric/strict_inside.h"
@@ -283,6 +284,11 @@ std::optional<PieceDecision> PieceDecider::Impl::decide_fast(const std::vector<P
       }
     if (std::optional<PieceDecision> d = settle_exactly(piece, lv, flat)) return d;
   }
+  // Left open by every facet count: an exact tangency along a shared edge has a rational certificate
+  // when its direction is rational, and the edge's corners are then witnesses.
+  if (!flat) flat = edge_certificate(polyhedron, mu, piece);
+  if (flat)
+    if (const std::optional<Vec3q> x = touching_witness(polyhedron, volumes, piece, {})) return touching(*x, *flat);
   return std::nullopt;
 }
 

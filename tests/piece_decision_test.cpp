@@ -3,9 +3,11 @@
 // never in a piece called empty, the centre of a truncated octahedron, a face with itself, faces sharing an
 // edge (dihedral angles decide), and invariance under exact rigid motions.
 #include "core/combos.h"
+#include "core/convex_hull.h"
 #include "core/random_polyhedron.h"
 #include "core/read_polyhedron.h"
 #include "quadric/certificate.h"
+#include "quadric/faceted_rows.h"
 #include "quadric/piece_decision.h"
 
 #include <gtest/gtest.h>
@@ -263,6 +265,80 @@ TEST(PieceDecision, ConcurrentDecisionsEqualSequentialOnes) {
     EXPECT_EQ(d.point, parallel[i].point);
     EXPECT_EQ(d.certificate.has_value(), parallel[i].certificate.has_value());
     if (d.certificate && parallel[i].certificate) EXPECT_EQ(d.certificate->w, parallel[i].certificate->w);
+  }
+}
+
+// A prism whose faces a (z = 0) and b (through the x-axis, inward normal (0, 4, 3)/5) meet at the
+// interior dihedral angle phi = 180° - acos(3/5) = 90° + atan(3/4): at mu = 3/4 exactly the limit of the
+// mixed-sides cross-section rule above, so P_a^+ ∩ P_b^- and P_a^- ∩ P_b^+ touch along a plane region
+// (an exact tangency). Lifting b's far edge by dz = 10^-6 makes phi smaller (interior), lowering it
+// larger (touching along the edge only).
+Polyhedron tangent_prism(const Rational& dz) {
+  std::vector<Vec3q> pts{{0, 0, 0}, {10, 0, 0}, {0, 10, 0}, {10, 10, 0}, {0, -6, 8}, {10, -6, 8}};
+  pts[4].z += dz;
+  pts[5].z += dz;
+  return convex_hull_polyhedron(pts);
+}
+
+std::array<std::size_t, 2> prism_faces(const Polyhedron& p) {
+  std::array<std::size_t, 2> ab{p.faces.size(), p.faces.size()};
+  for (std::size_t f = 0; f < p.faces.size(); ++f) {
+    const Vec3q& n = p.faces[f].normal;
+    if (n == Vec3q{0, 0, 1}) ab[0] = f;
+    if (n.x == 0 && n.y > 0 && n.z > 0) ab[1] = f;
+  }
+  return ab;
+}
+
+TEST(PieceDecision, ExactTangencyAlongAnEdgeAndItsPerturbations) {
+  const Rational mu(3, 4);
+  for (const Rational dz : {Rational(0), Rational(1, 1000000), Rational(-1, 1000000)}) {
+    const Polyhedron p = tangent_prism(dz);
+    const auto [a, b] = prism_faces(p);
+    ASSERT_LT(b, p.faces.size());
+    const PieceDecider decider(p, mu, DecisionMode::fast_then_algebraic);
+    for (const auto& [sa, sb] : {std::pair{Side::above, Side::below}, std::pair{Side::below, Side::above}}) {
+      SCOPED_TRACE(::testing::Message() << "dz " << dz.get_str() << " side of a " << static_cast<int>(sa));
+      const std::vector<PieceFace> piece{{a, sa}, {b, sb}};
+      const PieceDecision d = decider.decide(piece);
+      ASSERT_TRUE(d.point);
+      if (dz > 0) {
+        EXPECT_EQ(d.status, PieceStatus::interior);
+        EXPECT_TRUE(strictly_in_piece(p, mu, piece, *d.point));
+      } else {
+        EXPECT_EQ(d.status, PieceStatus::touching);
+        EXPECT_EQ(d.path, DecisionPath::fast);
+        ASSERT_TRUE(d.certificate);
+        EXPECT_EQ(check_dual_certificate(p, mu, piece, *d.certificate), DualCheck::proves_no_interior);
+        EXPECT_TRUE(in_face_polygon(p, a, *d.point) && in_face_polygon(p, b, *d.point));
+      }
+    }
+  }
+}
+
+// The double LP on the faceted pieces cannot tell dz = +10^-6 (interior) from dz = -10^-6 (touching):
+// at every facet count its outer optimum is positive and its inner one is not, for both.
+TEST(PieceDecision, DoublesAloneCannotTellThePerturbedTangenciesApart) {
+  const Rational mu(3, 4);
+  for (const Rational dz : {Rational(1, 1000000), Rational(-1, 1000000)}) {
+    const Polyhedron p = tangent_prism(dz);
+    const auto [a, b] = prism_faces(p);
+    const LpFrame frame = lp_frame(p);
+    for (std::size_t m : {8, 64, 1024}) {
+      SCOPED_TRACE(::testing::Message() << "dz " << dz.get_str() << " m " << m);
+      for (PyramidKind kind : {PyramidKind::outer, PyramidKind::inner}) {
+        std::vector<LpRow> rows = faceted_rows(frame, p, a, Side::above, mu.get_d(), m, kind).rows;
+        const std::vector<LpRow> rb = faceted_rows(frame, p, b, Side::below, mu.get_d(), m, kind).rows;
+        rows.insert(rows.end(), rb.begin(), rb.end());
+        const DoubleLpSolution s = solve_piece_lp(rows);
+        ASSERT_TRUE(s.solved);
+        if (kind == PyramidKind::outer) {
+          EXPECT_GT(s.t, 0);
+        } else {
+          EXPECT_LE(s.t, 1e-9);
+        }
+      }
+    }
   }
 }
 
