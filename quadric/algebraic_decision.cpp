@@ -260,6 +260,7 @@ struct AlgebraicPieceDecider::Impl {
 
   PieceDecision decide(const std::vector<PieceFace>& piece) const;
   CellGeometry focus_cell_geometry(const Combo& combo) const;
+  bool on_three_patches(const Candidate& x, const Combo& combo) const;
 };
 
 namespace {
@@ -310,8 +311,10 @@ struct PieceWork {
     return false;
   }
 
-  // Every patch surface of the piece whose patch may meet S, identical surfaces merged.
-  void collect_surfaces() {
+  // Every patch surface of the piece whose patch may meet S, identical surfaces merged. False when the
+  // outer faceted piece is empty: then so is S, and no candidate can lie in it.
+  bool collect_surfaces() {
+    if (!may_meet({})) return false;
     std::map<std::string, std::size_t> index;
     auto key = [](const Quadric& q) {
       std::ostringstream s;
@@ -339,6 +342,7 @@ struct PieceWork {
         }
       }
     }
+    return true;
   }
 
   // Adds the candidate to in_piece when no factor places it outside.
@@ -807,7 +811,11 @@ PieceDecision AlgebraicPieceDecider::Impl::decide(const std::vector<PieceFace>& 
     }
     return false;
   };
-  work.collect_surfaces();
+  if (!work.collect_surfaces()) {
+    out.status = PieceStatus::empty;
+    out.certificate = work.outer_certificate(DualCheck::proves_empty, piece);
+    return out;
+  }
   work.corner_candidates();
   work.edge_candidates();
   if (settled()) return out;
@@ -883,6 +891,24 @@ std::string rounded(const Rational& q, int digits, bool up) {
 
 }  // namespace
 
+// x lies on the patches of at least three distinct surfaces of the combo's factors (C1/C2 candidates
+// from region planes, and candidates inside a factor, are not vertices of the cell).
+bool AlgebraicPieceDecider::Impl::on_three_patches(const Candidate& x, const Combo& combo) const {
+  std::vector<Quadric> on;
+  auto sign_of = [&](const Quadric& q) { return x.sign(q); };
+  for (std::size_t f : combo)
+    for (const PieceBoundary& b : boundaries[f]) {
+      std::vector<const Patch*> patches = {&b.face_patch};
+      for (const Patch& p : b.strips) patches.push_back(&p);
+      for (const Patch& p : b.cones) patches.push_back(&p);
+      for (const Patch* p : patches) {
+        const Quadric q = normalised(p->surface);
+        if (std::find(on.begin(), on.end(), q) == on.end() && patch_contains(*p, sign_of)) on.push_back(q);
+      }
+    }
+  return on.size() >= 3;
+}
+
 CellGeometry AlgebraicPieceDecider::Impl::focus_cell_geometry(const Combo& combo) const {
   CellGeometry out;
   std::vector<Candidate> vertices;
@@ -891,13 +917,14 @@ CellGeometry AlgebraicPieceDecider::Impl::focus_cell_geometry(const Combo& combo
     std::vector<PieceFace> piece;
     for (int i = 0; i < 4; ++i) piece.push_back({combo[i], (pattern >> i & 1) ? Side::below : Side::above});
     PieceWork work(*this, piece);
-    work.collect_surfaces();
+    if (!work.collect_surfaces()) continue;
     work.corner_candidates();
     work.edge_candidates();
     work.ray_candidates();
     work.triple_candidates();
     for (const Candidate& x : work.in_piece)
-      if (std::none_of(vertices.begin(), vertices.end(), [&](const Candidate& y) { return same_point(x, y); }))
+      if (on_three_patches(x, combo) &&
+          std::none_of(vertices.begin(), vertices.end(), [&](const Candidate& y) { return same_point(x, y); }))
         vertices.push_back(x);
     for (int axis = 0; axis < 3; ++axis) {
       Vec3q e{};

@@ -2,13 +2,18 @@
 // all-above piece holds the centre; the fast path's exact certificates where it settles a piece).
 #include "core/combos.h"
 #include "core/convex_hull.h"
+#include "core/random_polyhedron.h"
 #include "core/read_polyhedron.h"
 #include "core/union_volume.h"
 #include "quadric/algebraic_decision.h"
 #include "quadric/boundary_patches.h"
 #include "quadric/certificate_search.h"
+#include "quadric/piece_lp.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
 
 #include <string>
 #include <vector>
@@ -205,6 +210,180 @@ TEST(AlgebraicDecision, ACubeCornerIsTouchingAndEmptyOnceCutByOneUnitInAMillion)
       }
     }
   }
+}
+
+// The box of the object's vertices, grown by `grow` of its extent on every side.
+std::pair<Vec3q, Vec3q> grown_box(const Polyhedron& p, const Rational& grow) {
+  Vec3q lo = p.vertices.front(), hi = lo;
+  for (const Vec3q& v : p.vertices) {
+    lo = {std::min(lo.x, v.x), std::min(lo.y, v.y), std::min(lo.z, v.z)};
+    hi = {std::max(hi.x, v.x), std::max(hi.y, v.y), std::max(hi.z, v.z)};
+  }
+  const Vec3q d = grow * (hi - lo);
+  return {lo - d, hi + d};
+}
+
+Vec3q random_point(std::mt19937_64& engine, const std::pair<Vec3q, Vec3q>& box, long grid) {
+  auto coordinate = [&](const Rational& lo, const Rational& hi) -> Rational {
+    Rational t(uniform_integer(engine, 0, grid), grid);
+    t.canonicalize();
+    return lo + (hi - lo) * t;
+  };
+  return {coordinate(box.first.x, box.second.x), coordinate(box.first.y, box.second.y),
+          coordinate(box.first.z, box.second.z)};
+}
+
+// Independent decisions on every piece of a combo of small random hulls: a sampled point strictly inside
+// proves interior; the inner faceted piece's exact LP with interior proves interior; the outer one empty
+// proves empty. Witnesses and certificates are re-checked with UnionVolume and the dual checker.
+TEST(AlgebraicDecision, AgreesWithSamplingAndFacetedLpsOnRandomHulls) {
+  const Rational mu(1, 4);
+  int hulls = 0;
+  for (unsigned seed = 1; hulls < 4; ++seed) {
+    const Polyhedron p = random_convex_polyhedron(seed, 10, 40);
+    const auto combos = enumerate_combos(face_normals(p), mu);
+    if (combos.empty()) continue;
+    ++hulls;
+    std::vector<UnionVolume> volumes;
+    for (std::size_t i = 0; i < p.faces.size(); ++i) volumes.emplace_back(p, i, mu);
+    const FacetedUnionVolumes inner(p, mu, 16, PyramidKind::inner), outer(p, mu, 16, PyramidKind::outer);
+    const AlgebraicPieceDecider decider(p, mu);
+    std::mt19937_64 engine(seed);
+    const Combo& c = combos[uniform_integer(engine, 0, static_cast<long>(combos.size()) - 1)];
+    const auto box = grown_box(p, Rational(1, 2));
+    std::vector<Vec3q> samples;
+    for (int k = 0; k < 20000; ++k) samples.push_back(random_point(engine, box, 1 << 20));
+    for (int pattern = 0; pattern < 16; ++pattern) {
+      const auto piece = piece_of(c, pattern);
+      SCOPED_TRACE(::testing::Message() << "seed " << seed << " pattern " << pattern);
+      const PieceDecision d = decider.decide(piece);
+      std::vector<const FacetedVolume*> in, out;
+      for (const PieceFace& f : piece) {
+        in.push_back(&inner.volume(f.face, f.side));
+        out.push_back(&outer.volume(f.face, f.side));
+      }
+      const bool sampled = std::any_of(samples.begin(), samples.end(),
+                                       [&](const Vec3q& x) { return strictly_inside(volumes, piece, x); });
+      if (sampled || solve_piece(in).status == PieceStatus::interior) {
+        EXPECT_EQ(d.status, PieceStatus::interior);
+      }
+      if (solve_piece(out).status == PieceStatus::empty) {
+        EXPECT_EQ(d.status, PieceStatus::empty);
+      }
+      if (d.status == PieceStatus::interior) {
+        ASSERT_TRUE(d.point);
+        EXPECT_TRUE(strictly_inside(volumes, piece, *d.point));
+      }
+      if (d.status == PieceStatus::touching && d.point) {
+        EXPECT_TRUE(in_piece(volumes, piece, *d.point));
+      }
+      if (d.certificate) {
+        EXPECT_EQ(check_dual_certificate(p, mu, piece, *d.certificate),
+                  d.status == PieceStatus::empty ? DualCheck::proves_empty : DualCheck::proves_no_interior);
+      }
+    }
+  }
+}
+
+// The cell's vertices lie in the cell and on at least three boundary patches of its faces (checked
+// exactly for rational vertices; algebraic ones carry a valid isolating interval); every sampled point of
+// the cell lies in the box.
+TEST(AlgebraicDecision, CellGeometryVerticesAreOnThreePatchesAndTheBoxEnclosesTheCell) {
+  const Rational mu(1, 4);
+  Polyhedron p;
+  std::vector<Combo> combos;
+  for (unsigned seed = 1; combos.empty(); ++seed) {
+    p = random_convex_polyhedron(seed, 10, 40);
+    combos = enumerate_combos(face_normals(p), mu);
+  }
+  const Combo& c = combos.front();
+  const AlgebraicPieceDecider decider(p, mu);
+  const CellGeometry g = decider.focus_cell_geometry(c);
+  ASSERT_FALSE(g.vertices.empty());
+  std::vector<UnionVolume> volumes;
+  for (std::size_t i = 0; i < p.faces.size(); ++i) volumes.emplace_back(p, i, mu);
+  std::vector<PieceBoundary> boundaries;
+  for (std::size_t f : c)
+    for (Side s : {Side::above, Side::below}) boundaries.push_back(piece_boundary(p, f, mu, s));
+  Vec3q lo, hi;
+  for (int k = 0; k < 3; ++k) {
+    const auto l = parse_rational(g.box_min[k]), h = parse_rational(g.box_max[k]);
+    ASSERT_TRUE(l && h) << g.box_min[k] << " " << g.box_max[k];
+    (k == 0 ? lo.x : k == 1 ? lo.y : lo.z) = *l;
+    (k == 0 ? hi.x : k == 1 ? hi.y : hi.z) = *h;
+  }
+  auto within = [&](const Vec3q& x) {
+    return lo.x <= x.x && x.x <= hi.x && lo.y <= x.y && x.y <= hi.y && lo.z <= x.z && x.z <= hi.z;
+  };
+  // Exact for rational vertices; for the others a necessary condition on the 30-decimal approximation x̃
+  // (|x̃ − x|∞ ≤ δ = 10^-30): Q(x) = 0 implies |Q(x̃)| ≤ |∇Q(x̃)|₁ δ + Σ|A_ij| δ², and ℓ(x) ≥ 0 implies
+  // ℓ(x̃) ≥ −|∇ℓ|₁ δ.
+  const Rational delta(Integer(1), Integer("1000000000000000000000000000000"));
+  int rational = 0;
+  for (const AlgebraicPointData& v : g.vertices) {
+    auto value = [](const std::vector<Integer>& f, const Rational& t) {
+      Rational r = 0;
+      for (auto k = f.rbegin(); k != f.rend(); ++k) r = r * t + Rational(*k);
+      return r;
+    };
+    EXPECT_LT(sgn(value(v.polynomial, v.lower)) * sgn(value(v.polynomial, v.upper)), 0);
+    Vec3q x;
+    Rational tolerance = delta;
+    if (v.polynomial.size() == 2) {
+      const Rational alpha = -Rational(v.polynomial[0]) / Rational(v.polynomial[1]);
+      x = {value(v.numerators[0], alpha) / value(v.denominator, alpha),
+           value(v.numerators[1], alpha) / value(v.denominator, alpha),
+           value(v.numerators[2], alpha) / value(v.denominator, alpha)};
+      tolerance = 0;
+      ++rational;
+      for (std::size_t f : c) EXPECT_NE(volumes[f].locate(x), Location::outside);
+    } else {
+      for (int k = 0; k < 3; ++k) {
+        const auto d = parse_rational(v.decimals[k]);
+        ASSERT_TRUE(d) << v.decimals[k];
+        (k == 0 ? x.x : k == 1 ? x.y : x.z) = *d;
+      }
+    }
+    auto l1 = [](const Vec3q& a) { return Rational(abs(a.x) + abs(a.y) + abs(a.z)); };
+    auto near_zero = [&](const Quadric& q) {
+      Rational a = 0;
+      for (const auto& row : q.A)
+        for (const Rational& e : row) a += abs(e);
+      return abs(q(x)) <= l1(q.gradient(x)) * tolerance + a * tolerance * tolerance;
+    };
+    auto near_patch = [&](const Patch& s) {
+      if (!near_zero(s.surface)) return false;
+      for (const Quadric& l : s.bounds)
+        if (l(x) < -l1(l.b) * tolerance) return false;
+      return true;
+    };
+    // Surfaces of patches holding x, each counted once (both sides of a face share their surfaces).
+    std::vector<Quadric> on;
+    for (const PieceBoundary& b : boundaries) {
+      std::vector<const Patch*> patches = {&b.face_patch};
+      for (const Patch& s : b.strips) patches.push_back(&s);
+      for (const Patch& s : b.cones) patches.push_back(&s);
+      for (const Patch* s : patches)
+        if (near_patch(*s) && std::none_of(on.begin(), on.end(), [&](const Quadric& q) {
+              return q == s->surface || q == Rational(-1) * s->surface;
+            }))
+          on.push_back(s->surface);
+    }
+    EXPECT_GE(on.size(), 3u);
+    const Vec3q t{tolerance, tolerance, tolerance};
+    EXPECT_TRUE(within(x - t) || within(x + t) || within(x));
+  }
+  std::mt19937_64 engine(7);
+  const auto box = grown_box(p, Rational(1, 2));
+  int in_cell = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Vec3q x = random_point(engine, box, 1 << 20);
+    if (std::all_of(c.begin(), c.end(), [&](std::size_t f) { return volumes[f].locate(x) != Location::outside; })) {
+      ++in_cell;
+      EXPECT_TRUE(within(x));
+    }
+  }
+  EXPECT_GT(in_cell, 0);
 }
 
 }  // namespace
