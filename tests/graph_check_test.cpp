@@ -451,3 +451,44 @@ TEST(GraphCheck, ThetaSpanningAgreesWithTheEnumeration) {
     }
   }
 }
+
+TEST(GraphCheck, CellGeometry) {
+  // A vertex list holding the witness as an algebraic point (coordinates w·D / D, α = √2) and a box
+  // around it: valid. Then a box that misses it, a vertex far outside, and wrong decimals.
+  SwitchingGraph g = certified().g;
+  const Combo interior = certified().first(CellStatus::interior);
+  Cell& cell = g.cells[interior];
+  const Vec3q w = *cell.witness;
+  const Integer d = w.x.get_den() * w.y.get_den() * w.z.get_den();
+  AlgebraicPointData v;
+  v.polynomial = {Integer(-2), Integer(0), Integer(1)};
+  v.lower = 1;
+  v.upper = 2;
+  const std::array<const Rational*, 3> c{&w.x, &w.y, &w.z};
+  CellGeometry geometry;
+  for (std::size_t k = 0; k < 3; ++k) {
+    v.numerators[k] = {Integer(*c[k] * d)};
+    v.decimals[k] = to_string(*c[k]);  // exact rational text is within 1e-30
+    geometry.box_min[k] = to_string(*c[k] - 1);
+    geometry.box_max[k] = to_string(*c[k] + 1);
+  }
+  v.denominator = {d};
+  geometry.vertices = {v};
+  cell.geometry = geometry;
+  const std::string at = "cells[" + std::to_string(cell_index(g, interior)) + "] " + combo_text(interior) + ": ";
+  EXPECT_EQ(check_switching_graph(certified().p, g).failure, std::nullopt);
+
+  SwitchingGraph small_box = g;
+  small_box.cells[interior].geometry->box_max[1] = to_string(w.y - Rational(1, 1000));
+  expect_failure(check_switching_graph(certified().p, small_box).failure, at + "geometry: the witness is outside the box");
+  SwitchingGraph far = g;
+  AlgebraicPointData& u = far.cells[interior].geometry->vertices[0];
+  u.numerators[2] = {Integer((w.z + 1000) * d)};
+  u.decimals[2] = to_string(w.z + 1000);
+  expect_failure(check_switching_graph(certified().p, far).failure,
+                 at + "geometry: vertex 0 is not in the union volume of face ");
+  SwitchingGraph blurred = g;
+  blurred.cells[interior].geometry->vertices[0].decimals[0] = to_string(w.x + Rational(1, 1000000));
+  expect_failure(check_switching_graph(certified().p, blurred).failure,
+                 at + "geometry: vertex 0: decimals[0] ");
+}
