@@ -71,6 +71,43 @@ unsigned sub_pattern(unsigned pattern, const std::array<std::size_t, 5>& link, c
   return out;
 }
 
+// The pattern of a piece whose faceted volumes all hold `x` strictly (bit k set: face k below), if any.
+template <std::size_t K>
+std::optional<unsigned> strict_pattern(const FacetedUnionVolumes& volumes, const std::array<std::size_t, K>& faces,
+                                       const Vec3q& x) {
+  unsigned pattern = 0;
+  for (std::size_t k = 0; k < K; ++k) {
+    if (locate(volumes.volume(faces[k], Side::above), x) == Location::inside) continue;
+    if (locate(volumes.volume(faces[k], Side::below), x) != Location::inside) return std::nullopt;
+    pattern |= 1u << k;
+  }
+  return pattern;
+}
+
+// What the hint graphs settle for one element (`status_in(g)`: its status in g, or none if not listed).
+// Empty in the containing graph: empty. A hint point strictly inside one of its pieces: interior.
+template <std::size_t K, class StatusIn, class WitnessIn>
+std::optional<Decision> from_hints(const FacetedUnionVolumes& volumes, const FacetedOptions& o,
+                                   const std::array<std::size_t, K>& faces, StatusIn status_in, WitnessIn witness_in) {
+  if (o.containing && status_in(*o.containing) == std::optional<CellStatus>(CellStatus::empty)) {
+    Decision d;
+    d.pieces.assign(1u << K, PieceStatus::empty);
+    return d;
+  }
+  if (o.points) {
+    if (const std::optional<Vec3q> x = witness_in(*o.points))
+      if (const std::optional<unsigned> pattern = strict_pattern(volumes, faces, *x)) {
+        Decision d;
+        d.status = PieceStatus::interior;
+        d.witness = x;
+        d.witness_pattern = *pattern;
+        d.pieces.resize(1u << K);
+        return d;
+      }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 SwitchingGraph build_faceted(const Polyhedron& polyhedron, const Rational& mu, std::vector<Combo> combos,
@@ -84,8 +121,22 @@ SwitchingGraph build_faceted(const Polyhedron& polyhedron, const Rational& mu, s
   const FacetedUnionVolumes volumes(polyhedron, mu, options.facets, options.side);
 
   std::vector<Decision> cells(combos.size());
+  std::atomic<std::uint64_t> hinted{0};
   tbb::parallel_for(std::size_t{0}, combos.size(), [&](std::size_t i) {
-    cells[i] = decide(volumes, combos[i], [](unsigned) { return false; });
+    const auto status_in = [&](const SwitchingGraph& h) -> std::optional<CellStatus> {
+      const Cell* c = find_cell(h, combos[i]);
+      return c ? std::optional<CellStatus>(c->status) : std::nullopt;
+    };
+    const auto witness_in = [&](const SwitchingGraph& h) -> std::optional<Vec3q> {
+      const Cell* c = find_cell(h, combos[i]);
+      return c && c->status == CellStatus::interior ? c->witness : std::nullopt;
+    };
+    if (std::optional<Decision> d = from_hints(volumes, options, combos[i], status_in, witness_in)) {
+      cells[i] = std::move(*d);
+      ++hinted;
+    } else {
+      cells[i] = decide(volumes, combos[i], [](unsigned) { return false; });
+    }
     if (options.progress) options.progress->advance(1);
   });
   std::uint64_t lps = 0;
@@ -120,6 +171,20 @@ SwitchingGraph build_faceted(const Polyhedron& polyhedron, const Rational& mu, s
   tbb::parallel_for(std::size_t{0}, candidates.size(), [&](std::size_t l) {
     const auto [a, b] = candidates[l];
     const std::array<std::size_t, 5> faces = link_faces(make_link_key(combos[a], combos[b]));
+    const auto status_in = [&](const SwitchingGraph& h) -> std::optional<CellStatus> {
+      const Link* link = find_link(h, combos[a], combos[b]);
+      return link ? std::optional<CellStatus>(link->status) : std::nullopt;
+    };
+    const auto witness_in = [&](const SwitchingGraph& h) -> std::optional<Vec3q> {
+      const Link* link = find_link(h, combos[a], combos[b]);
+      return link && link->status == CellStatus::interior ? link->witness : std::nullopt;
+    };
+    if (std::optional<Decision> d = from_hints(volumes, options, faces, status_in, witness_in)) {
+      links[l] = std::move(*d);
+      ++hinted;
+      if (options.progress) options.progress->advance(1);
+      return;
+    }
     // Reuse: a cell's interior witness strictly inside the fifth face's faceted volume is a link witness.
     for (std::size_t end : {a, b}) {
       const Decision& cell = cells[end];
@@ -159,6 +224,7 @@ SwitchingGraph build_faceted(const Polyhedron& polyhedron, const Rational& mu, s
   g.stats["pieces_solved"] = lps;
   g.stats["link_candidates"] = candidates.size();
   g.stats["links_by_reuse"] = reused.load();
+  if (options.containing || options.points) g.stats["settled_by_hints"] = hinted.load();
   return g;
 }
 

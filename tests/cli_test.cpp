@@ -101,7 +101,7 @@ TEST(CliCombos, JsonOnStdoutIsCleanAndTheSummaryGoesToStderr) {
 }
 
 TEST(CliHelp, EveryCommandHasHelp) {
-  for (const char* args : {"--help", "info --help", "combos --help", "graph --help", "compare --help"}) {
+  for (const char* args : {"--help", "info --help", "combos --help", "graph --help", "compare --help", "study --help"}) {
     SCOPED_TRACE(args);
     CommandResult r = run_regrasp(args);
     EXPECT_EQ(r.exit_code, 0);

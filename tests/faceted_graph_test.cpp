@@ -8,6 +8,7 @@
 #include "core/union_volume.h"
 #include "graph/faceted_builder.h"
 #include "quadric/certificate_search.h"
+#include "quadric/faceted_volume.h"
 #include "core/random_polyhedron.h"
 
 #include <gtest/gtest.h>
@@ -176,6 +177,43 @@ TEST(FacetedGraph, InnerInsideOuterOnRandomHulls) {
     certified += check_sandwich(p, mu, seed % 2 ? 4 : 8, seed, combos_of(p, mu));
   }
   EXPECT_GT(certified, 0u);
+}
+
+}  // namespace
+
+namespace {
+
+// Hints from other graphs spare LPs but change no status: inner(4) told the empty elements of outer(8)
+// (which contains it), outer(4) given the witnesses of inner(8), each against the same graph built without.
+TEST(FacetedGraph, HintsChangeNoStatus) {
+  const Polyhedron p = bundled("paper-b-24.off");
+  const Rational mu(1, 5);
+  const std::vector<Combo> all = combos_of(p, mu);
+  const std::vector<Combo> combos(all.begin(), all.begin() + std::min<std::size_t>(all.size(), 30));
+  const SwitchingGraph outer8 = build_faceted(p, mu, combos, {8, PyramidKind::outer, nullptr});
+  const SwitchingGraph inner8 = build_faceted(p, mu, combos, {8, PyramidKind::inner, nullptr});
+  for (PyramidKind side : {PyramidKind::inner, PyramidKind::outer}) {
+    SCOPED_TRACE(to_string(side));
+    const SwitchingGraph plain = build_faceted(p, mu, combos, {4, side, nullptr});
+    FacetedOptions hinted_options{4, side, nullptr};
+    if (side == PyramidKind::inner) hinted_options.containing = &outer8;
+    else hinted_options.points = &inner8;
+    const SwitchingGraph hinted = build_faceted(p, mu, combos, hinted_options);
+    EXPECT_GT(hinted.stats.at("settled_by_hints"), 0u);
+    EXPECT_LT(hinted.stats.at("pieces_solved"), plain.stats.at("pieces_solved"));
+    ASSERT_EQ(hinted.cells.size(), plain.cells.size());
+    for (const auto& [combo, cell] : plain.cells) EXPECT_EQ(hinted.cells.at(combo).status, cell.status);
+    ASSERT_EQ(hinted.links.size(), plain.links.size());
+    for (const auto& [key, link] : plain.links) EXPECT_EQ(hinted.links.at(key).status, link.status);
+    // Every interior witness, hinted or solved, lies strictly inside the faceted volumes of one piece.
+    const FacetedUnionVolumes volumes(p, mu, 4, side);
+    for (const auto& [combo, cell] : hinted.cells) {
+      if (cell.status != CellStatus::interior) continue;
+      for (std::size_t f : combo)
+        EXPECT_TRUE(locate(volumes.volume(f, Side::above), *cell.witness) == Location::inside ||
+                    locate(volumes.volume(f, Side::below), *cell.witness) == Location::inside);
+    }
+  }
 }
 
 }  // namespace

@@ -14,5 +14,7 @@ void add_graph_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
 // regrasp check OBJECT graph.json: the independent verifier (check_command.cpp)
 void add_check_command(CLI::App& app);
+// regrasp study OBJECT... --mu 1/5 -o DIR (study_command.cpp)
+void add_study_command(CLI::App& app);
 
 }  // namespace regrasp::cli

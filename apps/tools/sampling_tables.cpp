@@ -2,6 +2,7 @@
 // 1,000 / 5,000 / 10,000 / 20,000 samples × 20 seeds, averages of cells, links and seconds, side by side
 // with the paper's figures, as Markdown (papers/sampling-tables.md). Also the same runs in the
 // guaranteed region (papers/sampling-region.md), which is far smaller than the paper's cube.
+#include "apps/tools/paper_figures.h"
 #include "core/combos.h"
 #include "core/input_error.h"
 #include "core/read_polyhedron.h"
@@ -24,21 +25,14 @@ namespace {
 
 using namespace regrasp;
 
-// The paper's figures (Tables I–V) for Fig. 8(a)–(d): cells, links, seconds.
-struct PaperRow {
-  double cells, links, seconds;
-};
-constexpr std::array<std::uint64_t, 4> kSampleCounts{1000, 5000, 10000, 20000};
-constexpr std::array<std::array<PaperRow, 4>, 4> kPaperSampling{{
-    {{{13, 14, 0.4}, {111, 218, 0.8}, {57, 92, 3.9}, {111, 236, 5.1}}},           // Table II, 1,000
-    {{{20, 24, 1.6}, {158, 304, 2.3}, {184, 269, 6.3}, {319, 701, 8.8}}},         // Table III, 5,000
-    {{{22, 24, 2.9}, {177, 384, 4.4}, {482, 1071, 9.9}, {371, 854, 13.3}}},       // Table IV, 10,000
-    {{{22, 24, 5.0}, {177, 384, 7.8}, {560, 1346, 16.7}, {553, 1392, 20.3}}}}};   // Table V, 20,000
-constexpr std::array<PaperRow, 4> kPaperExact{{{22, 24, 6.2}, {177, 384, 99.8}, {684, 2043, 294.0}, {830, 2434, 207.2}}};
+using paper::kSampleCounts;
+using paper::kTableNames;
+const auto& kPaperSampling = paper::kSampling;
+const auto& kPaperExact = paper::kExact;
+using PaperRow = paper::Row;
 // Fig. 8(a) is very likely the truncated octahedron: at mu = 1/5 its exact graph has the paper's
 // 22 cells and 24 links (every combo and every pair sharing three faces; faceted inner ⊆ exact).
 constexpr std::array<const char*, 4> kObjects{"truncated-octahedron.off", "paper-b-24.off", "paper-c-40.off", "paper-d-42.off"};
-constexpr std::array<const char*, 4> kTableNames{"II", "III", "IV", "V"};
 
 struct Average {
   double cells = 0, links = 0, seconds = 0;
