@@ -557,8 +557,8 @@ struct PieceWork {
 
   // C4 for a coordinate direction c (not generic): a pair with a face plane normal to c is level along
   // the plane (its extreme points are C1–C3 points); cones with a level generator line add that line's
-  // meetings with the other factors (like C1). Throws when another system is positive-dimensional.
-  void axis_candidates(const Vec3q& c, const std::vector<PieceFace>& piece) {
+  // meetings with the other factors (like C1). False when another system is positive-dimensional.
+  bool axis_candidates(const Vec3q& c) {
     auto level_plane = [&](const Quadric& q) { return q.is_affine() && cross(q.b, c) == Vec3q{}; };
     for (std::size_t a = 0; a < surfaces.size(); ++a)
       for (std::size_t b = a + 1; b < surfaces.size(); ++b) {
@@ -569,7 +569,7 @@ struct PieceWork {
         try {
           for (AlgebraicPoint& x : critical_points(c, sa.q, sb.q)) consider(algebraic_candidate(std::move(x)));
         } catch (const PositiveDimensional&) {
-          throw std::runtime_error("AlgebraicPieceDecider: a curve of " + describe(piece) + " is level along an axis");
+          return false;
         }
       }
     for (const PieceBoundary* b : bounds) {
@@ -588,11 +588,38 @@ struct PieceWork {
         }
       }
     }
+    return true;
+  }
+
+  // A certified bound beyond the extreme of c·x over the outer faceted piece at 64 facets (so over S):
+  // the outer piece ∩ {c·x ≤ β} is empty for the returned β (exact LPs, bisection from a point of S).
+  Rational outer_bound(const Vec3q& c, const std::vector<PieceFace>& piece, const Rational& start) const {
+    FacetedVolume v;
+    for (const PieceFace& f : piece) {
+      const auto& h = impl.outer.back().volume(f.face, f.side).halfspaces;
+      v.halfspaces.insert(v.halfspaces.end(), h.begin(), h.end());
+    }
+    auto empty_below = [&](const Rational& beta) {  // outer ∩ {c·x ≤ β} = ∅
+      FacetedVolume w = v;
+      w.halfspaces.push_back(*halfspace(affine(-1 * c, Vec3q{}) + Quadric{Mat3q{}, Vec3q{}, beta}));
+      return solve_piece({&w}).status == PieceStatus::empty;
+    };
+    Rational step = 1, out = start - step;
+    while (!empty_below(out)) {
+      step *= 2;
+      out = start - step;
+    }
+    Rational in = start;  // c·x ≤ in is met (a point of S)
+    for (int k = 0; k < 40; ++k) {
+      const Rational mid = (in + out) / 2;
+      (empty_below(mid) ? out : in) = mid;
+    }
+    return out;
   }
 
   // A rational point strictly inside every factor near the centroid of the points found in S.
   std::optional<Vec3q> interior_witness() const {
-    if (in_piece.size() < 4) return std::nullopt;
+    if (in_piece.size() < 2) return std::nullopt;
     for (int digits : {20, 60}) {
       Vec3q sum{};
       for (const Candidate& x : in_piece) sum = sum + x.approximation(digits);
@@ -926,10 +953,22 @@ CellGeometry AlgebraicPieceDecider::Impl::focus_cell_geometry(const Combo& combo
       if (on_three_patches(x, combo) &&
           std::none_of(vertices.begin(), vertices.end(), [&](const Candidate& y) { return same_point(x, y); }))
         vertices.push_back(x);
+    std::array<bool, 3> exact{};
     for (int axis = 0; axis < 3; ++axis) {
       Vec3q e{};
       (axis == 0 ? e.x : axis == 1 ? e.y : e.z) = 1;
-      work.axis_candidates(e, piece);
+      exact[axis] = work.axis_candidates(e);
+    }
+    // A curve level along an axis: that axis gets certified outer bounds instead (papers §6.5).
+    for (int axis = 0; axis < 3; ++axis) {
+      if (exact[axis] || work.in_piece.empty()) continue;
+      Vec3q e{};
+      (axis == 0 ? e.x : axis == 1 ? e.y : e.z) = 1;
+      const Vec3q x = work.in_piece.front().approximation(20);
+      const Rational at = axis == 0 ? x.x : axis == 1 ? x.y : x.z;
+      const Rational low = work.outer_bound(e, piece, at), high = -work.outer_bound(-e, piece, -at);
+      if (!lo[axis] || low < *lo[axis]) lo[axis] = low;
+      if (!hi[axis] || high > *hi[axis]) hi[axis] = high;
     }
     for (const Candidate& x : work.in_piece) {
       const auto box = x.rational ? std::array<RationalInterval, 3>{RationalInterval{x.rational->x, x.rational->x},

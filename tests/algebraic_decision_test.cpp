@@ -386,4 +386,42 @@ TEST(AlgebraicDecision, CellGeometryVerticesAreOnThreePatchesAndTheBoxEnclosesTh
   EXPECT_GT(in_cell, 0);
 }
 
+// Mixed sides (the fast path's test object, here on the algebraic path alone): faces z = 0 and b with
+// inward normal (0, 4, 3)/5 meet at 90° + θ for mu = 3/4, so P_a^± ∩ P_b^∓ touch along a plane region;
+// lifting b's far edge by 10^-6 gives interior, lowering it touching along the edge only.
+TEST(AlgebraicDecision, MixedSidesTangencyAndItsPerturbationsOnTheAlgebraicPath) {
+  const Rational mu(3, 4);
+  for (const Rational& dz : {Rational(0), Rational(1, 1000000), Rational(-1, 1000000)}) {
+    std::vector<Vec3q> pts{vq(0, 0, 0), vq(10, 0, 0), vq(0, 10, 0), vq(10, 10, 0), vq(0, -6, 8), vq(10, -6, 8)};
+    pts[4].z += dz;
+    pts[5].z += dz;
+    const Polyhedron p = convex_hull_polyhedron(pts);
+    const std::size_t a = face_with_normal(p, vq(0, 0, 1));
+    std::size_t b = p.faces.size();
+    for (std::size_t f = 0; f < p.faces.size(); ++f)
+      if (p.faces[f].normal.x == 0 && p.faces[f].normal.y > 0 && p.faces[f].normal.z > 0) b = f;
+    ASSERT_LT(b, p.faces.size());
+    std::vector<UnionVolume> volumes;
+    for (std::size_t i = 0; i < p.faces.size(); ++i) volumes.emplace_back(p, i, mu);
+    const AlgebraicPieceDecider decider(p, mu);
+    for (const auto& [sa, sb] : {std::pair{Side::above, Side::below}, std::pair{Side::below, Side::above}}) {
+      SCOPED_TRACE(::testing::Message() << "dz " << dz.get_str() << " side of a " << static_cast<int>(sa));
+      const std::vector<PieceFace> piece{{a, sa}, {b, sb}};
+      const PieceDecision d = decider.decide(piece);
+      ASSERT_TRUE(d.point);
+      if (dz > 0) {
+        EXPECT_EQ(d.status, PieceStatus::interior);
+        EXPECT_TRUE(strictly_inside(volumes, piece, *d.point));
+      } else {
+        EXPECT_EQ(d.status, PieceStatus::touching);
+        EXPECT_TRUE(in_piece(volumes, piece, *d.point));
+        ASSERT_TRUE(d.certificate || d.tangency);
+        if (d.certificate) {
+          EXPECT_EQ(check_dual_certificate(p, mu, piece, *d.certificate), DualCheck::proves_no_interior);
+        }
+      }
+    }
+  }
+}
+
 }  // namespace

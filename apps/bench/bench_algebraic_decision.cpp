@@ -1,0 +1,68 @@
+// AlgebraicPieceDecider (the complete algebraic path, papers/exact-method.md §6) on the 16 pieces of the
+// first combos of small bundled objects at mu = 1/5, and the exact geometry of one cell: CPU time per
+// piece, with the share of interior / touching / empty pieces as counters.
+#include "core/combos.h"
+#include "core/read_polyhedron.h"
+#include "quadric/algebraic_decision.h"
+
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace regrasp;
+
+const char* objects[] = {"paper-a-14.off", "truncated-octahedron.off", "random-20.off"};
+constexpr std::size_t kCombos = 2;
+
+Polyhedron object(int i) { return read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + objects[i]); }
+
+void BM_AlgebraicPiece(benchmark::State& state) {
+  const Rational mu(1, 5);
+  const Polyhedron p = object(static_cast<int>(state.range(0)));
+  const std::vector<Combo> combos = enumerate_combos(face_normals(p), mu);
+  std::vector<std::vector<PieceFace>> pieces;
+  for (std::size_t c = 0; c < combos.size() && c < kCombos; ++c)
+    for (int s = 0; s < 16; ++s) {
+      std::vector<PieceFace> piece;
+      for (int k = 0; k < 4; ++k) piece.push_back({combos[c][k], (s >> k) & 1 ? Side::below : Side::above});
+      pieces.push_back(std::move(piece));
+    }
+  if (pieces.empty()) {
+    state.SkipWithError("no combos");
+    return;
+  }
+  const AlgebraicPieceDecider decider(p, mu);
+  double counts[3] = {0, 0, 0};
+  for (auto _ : state)
+    for (const auto& piece : pieces) counts[static_cast<int>(decider.decide(piece).status)] += 1;
+  const double total = counts[0] + counts[1] + counts[2];
+  state.counters["interior"] = counts[0] / total;
+  state.counters["touching"] = counts[1] / total;
+  state.counters["empty"] = counts[2] / total;
+  state.counters["s_per_piece"] = benchmark::Counter(static_cast<double>(pieces.size()),
+                                                     benchmark::Counter::kIsIterationInvariantRate |
+                                                         benchmark::Counter::kInvert);
+  state.SetLabel(objects[state.range(0)]);
+}
+BENCHMARK(BM_AlgebraicPiece)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_CellGeometry(benchmark::State& state) {
+  const Rational mu(1, 5);
+  const Polyhedron p = object(static_cast<int>(state.range(0)));
+  const std::vector<Combo> combos = enumerate_combos(face_normals(p), mu);
+  if (combos.empty()) {
+    state.SkipWithError("no combos");
+    return;
+  }
+  const AlgebraicPieceDecider decider(p, mu);
+  for (auto _ : state) benchmark::DoNotOptimize(decider.focus_cell_geometry(combos.front()));
+  state.SetLabel(objects[state.range(0)]);
+}
+BENCHMARK(BM_CellGeometry)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();
