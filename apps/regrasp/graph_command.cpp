@@ -6,8 +6,9 @@
 #include "core/input_error.h"
 #include "core/progress.h"
 #include "core/sampling_region.h"
-#include "graph/graph_json.h"
+#include "graph/exact_builder.h"
 #include "graph/faceted_builder.h"
+#include "graph/graph_json.h"
 #include "graph/sampling_builder.h"
 
 #include <tbb/global_control.h>
@@ -40,6 +41,10 @@ struct GraphOptions {
   SamplingCommandOptions sampling;
   std::size_t facets = 16;        // --method faceted
   std::string side = "inner";
+  bool include_touching = false;  // --method exact
+  bool certificates = false;
+  bool geometry = false;
+  bool exact_only = false;
 };
 
 // What every method gets: the validated object, mu and its combos.
@@ -83,10 +88,18 @@ SwitchingGraph run_faceted(GraphInput input) {
   return build_faceted(input.polyhedron, input.mu, std::move(input.combos), faceted);
 }
 
+SwitchingGraph run_exact(GraphInput input) {
+  const GraphOptions& o = input.options;
+  const ExactOptions exact{o.exact_only ? DecisionMode::algebraic_only : DecisionMode::fast_then_algebraic,
+                           o.include_touching, o.certificates, o.geometry, !o.quiet};
+  return build_exact(input.polyhedron, input.mu, std::move(input.combos), exact);
+}
+
 // The methods by name; a new method adds its entry here and its options in add_graph_command.
 using MethodRunner = SwitchingGraph (*)(GraphInput);
 const std::map<std::string, MethodRunner>& methods() {
-  static const std::map<std::string, MethodRunner> table = {{"faceted", run_faceted}, {"sampling", run_sampling}};
+  static const std::map<std::string, MethodRunner> table = {
+      {"exact", run_exact}, {"faceted", run_faceted}, {"sampling", run_sampling}};
   return table;
 }
 
@@ -166,7 +179,25 @@ void add_graph_command(CLI::App& app) {
       ->check(CLI::IsMember({"inner", "outer"}))
       ->capture_default_str();
 
-  command->callback([options] { run_graph(*options); });
+  CLI::Option_group* exact = command->add_option_group("exact", "Options of --method exact");
+  exact->add_flag("--include-touching", options->include_touching,
+                  "Touching cells make link candidates too (touching cells and links are always listed)");
+  exact->add_flag("--certificates", options->certificates,
+                  "Write what proves every empty or touching cell and link, piece by piece");
+  exact->add_flag("--geometry", options->geometry, "Write the exact vertices and bounding box of every non-empty cell");
+  exact->add_flag("--exact-only", options->exact_only,
+                  "Decide every piece by the algebraic path alone (a test mode: no fast path)");
+
+  // Each option group belongs to the method it is named after: giving its options with another method is an error.
+  const CLI::App* groups = command;
+  command->callback([options, groups] {
+    for (const CLI::App* group : groups->get_subcommands([](const CLI::App* a) { return a->get_name().empty(); }))
+      if (group->get_group() != options->method && methods().count(group->get_group()))
+        for (const CLI::Option* option : group->get_options())
+          if (option->count() > 0)
+            throw InputError(option->get_name() + ": applies to --method " + group->get_group() + " only");
+    run_graph(*options);
+  });
 }
 
 }  // namespace regrasp::cli

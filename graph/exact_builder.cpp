@@ -1,0 +1,337 @@
+// Exact cells (16 pieces, components by face-polygon pieces) and links (witness reuse, then 32 pieces with
+// pruning by empty sub-pieces), in parallel, written by index.
+#include "graph/exact_builder.h"
+
+#include "core/progress.h"
+#include "core/union_volume.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <map>
+#include <numeric>
+#include <optional>
+
+namespace regrasp {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// Sign patterns: bit k set puts face k of the cell or link on its below side (P-).
+Side side_of(unsigned pattern, std::size_t k) { return (pattern >> k) & 1u ? Side::below : Side::above; }
+
+template <std::size_t K>
+std::vector<PieceFace> piece_of(const std::array<std::size_t, K>& faces, unsigned pattern) {
+  std::vector<PieceFace> piece;
+  for (std::size_t k = 0; k < K; ++k) piece.push_back({faces[k], side_of(pattern, k)});
+  return piece;
+}
+
+template <std::size_t K>
+std::string sides_of(unsigned pattern) {
+  std::string sides;
+  for (std::size_t k = 0; k < K; ++k) sides += side_of(pattern, k) == Side::above ? '+' : '-';
+  return sides;
+}
+
+int rank(PieceStatus s) { return s == PieceStatus::interior ? 2 : s == PieceStatus::touching ? 1 : 0; }
+
+CellStatus cell_status(PieceStatus s) {
+  return s == PieceStatus::interior ? CellStatus::interior
+         : s == PieceStatus::touching ? CellStatus::touching
+                                      : CellStatus::empty;
+}
+
+// Piece decisions made, by what kind of piece and by the path that settled them.
+struct Counts {
+  std::uint64_t fast = 0, algebraic = 0, cell_pieces = 0, face_pieces = 0, link_pieces = 0, pruned = 0;
+  void add(const Counts& o) {
+    fast += o.fast, algebraic += o.algebraic, cell_pieces += o.cell_pieces, face_pieces += o.face_pieces;
+    link_pieces += o.link_pieces, pruned += o.pruned;
+  }
+  void path(const PieceDecision& d) { ++(d.path == DecisionPath::fast ? fast : algebraic); }
+};
+
+PieceCertificate certificate_of(const PieceDecision& d, std::string sides) {
+  PieceCertificate c;
+  c.sides = std::move(sides);
+  c.status = cell_status(d.status);
+  c.point = d.point;
+  c.algebraic_point = d.algebraic_point;
+  if (d.certificate) c.dual = d.certificate->w;
+  c.tangency = d.tangency;
+  c.path = d.path == DecisionPath::fast ? "fast" : "algebraic";
+  return c;
+}
+
+// A decided cell, with what the link pass needs.
+struct CellResult {
+  PieceStatus status = PieceStatus::empty;
+  std::array<PieceStatus, 16> pieces{};  // by sign pattern
+  std::vector<Vec3q> interior_points;    // the points of its interior pieces, in pattern order
+  std::optional<Vec3q> witness;
+  std::size_t components = 0;
+  std::vector<PieceDecision> decisions;  // all 16, kept with --certificates (pruned link pieces extend them)
+  Counts counts;
+};
+
+// Connected components of the union of the non-empty pieces. Pieces one sign apart (face k) meet iff the
+// piece listing face k on both sides (F_k within the other three factors) is non-empty; pieces further
+// apart meet only on F_i ∩ F_j ∩ ..., which lies in the single-flip pieces between them too, so these
+// edges give the components (papers/exact-graph.md §2).
+std::size_t count_components(const PieceDecider& decider, const Combo& combo, const std::array<PieceStatus, 16>& pieces,
+                             Counts& counts) {
+  std::array<unsigned, 16> parent;
+  std::iota(parent.begin(), parent.end(), 0u);
+  auto find = [&](unsigned p) {
+    while (parent[p] != p) p = parent[p] = parent[parent[p]];
+    return p;
+  };
+  for (unsigned p = 0; p < 16; ++p)
+    for (std::size_t k = 0; k < 4; ++k) {
+      const unsigned q = p | (1u << k);
+      if (q == p || pieces[p] == PieceStatus::empty || pieces[q] == PieceStatus::empty) continue;
+      if (find(p) == find(q)) continue;
+      std::vector<PieceFace> piece;
+      for (std::size_t j = 0; j < 4; ++j) {
+        if (j == k) {
+          piece.push_back({combo[j], Side::above});
+          piece.push_back({combo[j], Side::below});
+        } else {
+          piece.push_back({combo[j], side_of(p, j)});
+        }
+      }
+      const PieceDecision d = decider.decide(piece);
+      counts.path(d);
+      ++counts.face_pieces;
+      if (d.status != PieceStatus::empty) parent[find(p)] = find(q);
+    }
+  std::size_t components = 0;
+  for (unsigned p = 0; p < 16; ++p) components += pieces[p] != PieceStatus::empty && find(p) == p;
+  return components;
+}
+
+CellResult decide_cell(const PieceDecider& decider, const Combo& combo, bool keep) {
+  CellResult c;
+  std::optional<Vec3q> touching_point;
+  for (unsigned p = 0; p < 16; ++p) {
+    PieceDecision d = decider.decide(piece_of(combo, p));
+    c.counts.path(d);
+    ++c.counts.cell_pieces;
+    c.pieces[p] = d.status;
+    if (rank(d.status) > rank(c.status)) c.status = d.status;
+    if (d.status == PieceStatus::interior) c.interior_points.push_back(*d.point);
+    if (d.status == PieceStatus::touching && !touching_point && d.point) touching_point = d.point;
+    if (keep) c.decisions.push_back(std::move(d));
+  }
+  c.witness = !c.interior_points.empty() ? std::optional<Vec3q>(c.interior_points.front()) : touching_point;
+  c.components = count_components(decider, combo, c.pieces, c.counts);
+  return c;
+}
+
+struct LinkResult {
+  PieceStatus status = PieceStatus::empty;
+  std::optional<Vec3q> witness;
+  bool by_reuse = false;
+  std::vector<PieceCertificate> pieces;
+  Counts counts;
+};
+
+// The sub-pattern, over a cell's four faces, of a pattern over the link's five faces.
+unsigned sub_pattern(unsigned pattern, const std::array<std::size_t, 5>& link, const Combo& cell) {
+  unsigned out = 0;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const std::size_t at = std::find(link.begin(), link.end(), cell[k]) - link.begin();
+    out |= ((pattern >> at) & 1u) << k;
+  }
+  return out;
+}
+
+// An empty sub-piece's dual certificate as one of the link piece: w = 0 for the fifth face keeps
+// sum w = 0, lies in every polar cone and adds max w·v = 0 to sigma.
+std::vector<Vec3q> extend_dual(const std::vector<Vec3q>& w, const Combo& cell, const std::array<std::size_t, 5>& link) {
+  std::vector<Vec3q> out;
+  for (std::size_t f : link) {
+    const auto at = std::find(cell.begin(), cell.end(), f);
+    out.push_back(at == cell.end() ? Vec3q{} : w[at - cell.begin()]);
+  }
+  return out;
+}
+
+std::size_t fifth_face(const Combo& end, const Combo& other) {
+  return *std::find_if(other.begin(), other.end(),
+                       [&](std::size_t f) { return std::find(end.begin(), end.end(), f) == end.end(); });
+}
+
+LinkResult decide_link(const PieceDecider& decider, const std::vector<UnionVolume>& volumes,
+                       const std::vector<Combo>& combos, const std::vector<CellResult>& cells, std::size_t a,
+                       std::size_t b, bool keep) {
+  LinkResult l;
+  // Reuse: a point strictly inside a piece of one cell and strictly inside the fifth union volume is
+  // strictly inside all five.
+  for (auto [end, other] : {std::pair{a, b}, std::pair{b, a}}) {
+    const UnionVolume& fifth = volumes[fifth_face(combos[end], combos[other])];
+    for (const Vec3q& x : cells[end].interior_points)
+      if (fifth.locate(x) == Location::inside) {
+        l.status = PieceStatus::interior;
+        l.witness = x;
+        l.by_reuse = true;
+        return l;
+      }
+  }
+  const std::array<std::size_t, 5> faces = link_faces(make_link_key(combos[a], combos[b]));
+  // Which end's empty sub-piece prunes a pattern (its certificate then serves the link piece).
+  auto pruning_end = [&](unsigned pattern) -> std::optional<std::size_t> {
+    for (std::size_t end : {a, b}) {
+      const unsigned sub = sub_pattern(pattern, faces, combos[end]);
+      if (cells[end].pieces[sub] != PieceStatus::empty) continue;
+      if (!keep || cells[end].decisions[sub].certificate) return end;
+    }
+    return std::nullopt;
+  };
+  auto both_interior = [&](unsigned pattern) {
+    return cells[a].pieces[sub_pattern(pattern, faces, combos[a])] == PieceStatus::interior &&
+           cells[b].pieces[sub_pattern(pattern, faces, combos[b])] == PieceStatus::interior;
+  };
+  // Pieces whose two sub-pieces are interior first: they are the likely interior ones.
+  std::vector<unsigned> order;
+  for (bool first : {true, false})
+    for (unsigned p = 0; p < 32; ++p)
+      if (both_interior(p) == first) order.push_back(p);
+
+  std::array<std::optional<PieceDecision>, 32> decided;
+  std::optional<Vec3q> touching_point;
+  for (unsigned p : order) {
+    if (pruning_end(p)) {
+      ++l.counts.pruned;
+      continue;
+    }
+    PieceDecision d = decider.decide(piece_of(faces, p));
+    l.counts.path(d);
+    ++l.counts.link_pieces;
+    if (rank(d.status) > rank(l.status)) l.status = d.status;
+    if (d.status == PieceStatus::interior) {
+      l.witness = d.point;
+      return l;
+    }
+    if (d.status == PieceStatus::touching && !touching_point && d.point) touching_point = d.point;
+    decided[p] = std::move(d);
+  }
+  l.witness = touching_point;
+  if (keep)
+    for (unsigned p = 0; p < 32; ++p) {
+      if (decided[p]) {
+        l.pieces.push_back(certificate_of(*decided[p], sides_of<5>(p)));
+        continue;
+      }
+      const std::size_t end = *pruning_end(p);
+      PieceCertificate c = certificate_of(cells[end].decisions[sub_pattern(p, faces, combos[end])], sides_of<5>(p));
+      c.dual = extend_dual(c.dual, combos[end], faces);
+      l.pieces.push_back(std::move(c));
+    }
+  return l;
+}
+
+}  // namespace
+
+SwitchingGraph build_exact(const Polyhedron& polyhedron, const Rational& mu, std::vector<Combo> combos,
+                           const ExactOptions& options) {
+  SwitchingGraph g;
+  g.mu = mu;
+  g.method.name = "exact";
+  auto flag = [](bool b) { return std::string(b ? "true" : "false"); };
+  g.method.parameters["mode"] =
+      std::string(options.mode == DecisionMode::algebraic_only ? "algebraic_only" : "fast");
+  g.method.parameters["include_touching"] = flag(options.include_touching);
+  g.method.parameters["certificates"] = flag(options.certificates);
+  g.method.parameters["geometry"] = flag(options.geometry);
+
+  auto start = std::chrono::steady_clock::now();
+  const PieceDecider decider(polyhedron, mu, options.mode);
+  std::vector<UnionVolume> volumes;
+  for (std::size_t f = 0; f < polyhedron.faces.size(); ++f) volumes.emplace_back(polyhedron, f, mu);
+
+  std::vector<CellResult> cells(combos.size());
+  {
+    Progress progress("exact cells", combos.size(), !options.progress);
+    tbb::parallel_for(std::size_t{0}, combos.size(), [&](std::size_t i) {
+      cells[i] = decide_cell(decider, combos[i], options.certificates);
+      progress.advance(1);
+    });
+  }
+  Counts counts;
+  std::uint64_t disconnected = 0;
+  for (std::size_t i = 0; i < combos.size(); ++i) {
+    const CellResult& r = cells[i];
+    Cell& c = g.cells[combos[i]];
+    c.status = cell_status(r.status);
+    c.witness = r.witness;
+    c.components = r.components;
+    if (options.certificates && r.status != PieceStatus::interior)
+      for (unsigned p = 0; p < 16; ++p) c.pieces.push_back(certificate_of(r.decisions[p], sides_of<4>(p)));
+    counts.add(r.counts);
+    disconnected += r.components > 1;
+  }
+  g.timing["cells"] = seconds_since(start);
+
+  // Candidate links: pairs of accepted cells sharing three faces, found through their shared triples.
+  start = std::chrono::steady_clock::now();
+  auto accepted = [&](const CellResult& c) {
+    return c.status == PieceStatus::interior || (options.include_touching && c.status == PieceStatus::touching);
+  };
+  std::map<std::array<std::size_t, 3>, std::vector<std::size_t>> by_triple;
+  for (std::size_t i = 0; i < combos.size(); ++i) {
+    if (!accepted(cells[i])) continue;
+    for (std::size_t drop = 0; drop < 4; ++drop) {
+      std::array<std::size_t, 3> t;
+      for (std::size_t k = 0, j = 0; k < 4; ++k)
+        if (k != drop) t[j++] = combos[i][k];
+      by_triple[t].push_back(i);
+    }
+  }
+  std::vector<std::pair<std::size_t, std::size_t>> candidates;
+  for (const auto& [triple, members] : by_triple)
+    for (std::size_t x = 0; x < members.size(); ++x)
+      for (std::size_t y = x + 1; y < members.size(); ++y) candidates.emplace_back(members[x], members[y]);
+  std::sort(candidates.begin(), candidates.end());
+
+  std::vector<LinkResult> links(candidates.size());
+  {
+    Progress progress("exact links", candidates.size(), !options.progress);
+    tbb::parallel_for(std::size_t{0}, candidates.size(), [&](std::size_t l) {
+      links[l] = decide_link(decider, volumes, combos, cells, candidates[l].first, candidates[l].second,
+                             options.certificates);
+      progress.advance(1);
+    });
+  }
+  std::uint64_t reused = 0;
+  for (std::size_t l = 0; l < candidates.size(); ++l) {
+    LinkResult& r = links[l];
+    Link& link = g.links[make_link_key(combos[candidates[l].first], combos[candidates[l].second])];
+    link.status = cell_status(r.status);
+    link.witness = r.witness;
+    link.pieces = std::move(r.pieces);
+    counts.add(r.counts);
+    reused += r.by_reuse;
+  }
+  g.timing["links"] = seconds_since(start);
+
+  g.combos = std::move(combos);
+  update_counts(g);
+  g.stats["link_candidates"] = candidates.size();
+  g.stats["links_by_reuse"] = reused;
+  g.stats["pieces_fast"] = counts.fast;
+  g.stats["pieces_algebraic"] = counts.algebraic;
+  g.stats["cell_pieces"] = counts.cell_pieces;
+  g.stats["face_pieces"] = counts.face_pieces;
+  g.stats["link_pieces"] = counts.link_pieces;
+  g.stats["pieces_pruned"] = counts.pruned;
+  g.stats["cells_disconnected"] = disconnected;
+  return g;
+}
+
+}  // namespace regrasp
