@@ -1,0 +1,91 @@
+// `regrasp graph --method exact` end to end: on the truncated octahedron (its centre projects into the
+// interior of every face, so it lies strictly inside every union volume) every combo is an interior cell and
+// every pair of combos sharing three faces an interior link; the file is the same for one and two threads;
+// the options of the exact method are refused with another method, on one line and without a file.
+#include "graph/graph_json.h"
+#include "tests/run_command.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+namespace regrasp::testing {
+namespace {
+
+std::size_t common_faces(const nlohmann::json& a, const nlohmann::json& b) {
+  std::set<int> fa(a.begin(), a.end());
+  std::size_t n = 0;
+  for (int f : b) n += fa.count(f);
+  return n;
+}
+
+nlohmann::json without_timing(nlohmann::json g) {
+  g.erase("timing");
+  return g;
+}
+
+SwitchingGraph parse(const std::string& text) {
+  std::istringstream in(text);
+  return read_switching_graph(in, "stdout");
+}
+
+const std::string truncated_octahedron = source_path("data/objects/truncated-octahedron.off");
+
+TEST(ExactCommand, TruncatedOctahedronIsAllInterior) {
+  CommandResult r = run_regrasp("graph '" + truncated_octahedron + "' --mu 1/5 --method exact --quiet -o -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const SwitchingGraph parsed = parse(r.out);
+  EXPECT_EQ(parsed.method.name, "exact");
+  EXPECT_EQ(std::get<std::string>(parsed.method.parameters.at("mode")), "fast");
+  EXPECT_EQ(std::get<std::string>(parsed.method.parameters.at("include_touching")), "false");
+  nlohmann::json g = nlohmann::json::parse(r.out);
+  const nlohmann::json& combos = g["combos"];
+  ASSERT_FALSE(combos.empty());
+  ASSERT_EQ(g["cells"].size(), combos.size());
+  for (const auto& cell : g["cells"]) {
+    EXPECT_EQ(cell["status"], "interior") << cell.dump();
+    EXPECT_GE(cell["components"].get<int>(), 1) << cell.dump();
+  }
+  std::size_t pairs = 0;  // counted here from the combos alone
+  for (std::size_t i = 0; i < combos.size(); ++i)
+    for (std::size_t j = i + 1; j < combos.size(); ++j) pairs += common_faces(combos[i], combos[j]) == 3;
+  ASSERT_EQ(g["links"].size(), pairs);
+  for (const auto& link : g["links"]) EXPECT_EQ(link["status"], "interior") << link.dump();
+  for (const char* key : {"pieces_fast", "pieces_algebraic", "links_by_reuse", "pieces_pruned", "link_candidates"})
+    EXPECT_TRUE(g["stats"].contains(key)) << key;
+  for (const char* key : {"read", "combos", "cells", "links", "total"}) EXPECT_TRUE(g["timing"].contains(key)) << key;
+}
+
+TEST(ExactCommand, SameFileForOneAndTwoThreads) {
+  const std::string object = source_path("data/objects/paper-a-14.off");
+  const std::string common = "graph '" + object + "' --mu 1/10 --method exact --include-touching --quiet -o - --threads ";
+  CommandResult one = run_regrasp(common + "1"), two = run_regrasp(common + "2");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  nlohmann::json a = nlohmann::json::parse(one.out), b = nlohmann::json::parse(two.out);
+  EXPECT_FALSE(a["links"].empty());
+  EXPECT_EQ(std::get<std::string>(parse(one.out).method.parameters.at("include_touching")), "true");
+  EXPECT_EQ(without_timing(a), without_timing(b));
+}
+
+TEST(ExactCommand, ExactOptionsNeedTheExactMethod) {
+  const auto dir = scratch_directory("exact-command");
+  const std::string out = (dir / "g.json").string();
+  for (const std::string options : {"--method sampling --exact-only", "--method faceted --certificates",
+                                    "--include-touching", "--method sampling --geometry",
+                                    "--method exact --samples 100", "--method exact --facets 8"}) {
+    SCOPED_TRACE(options);
+    CommandResult r = run_regrasp("graph '" + truncated_octahedron + "' " + options + " --quiet -o '" + out + "'");
+    EXPECT_NE(r.exit_code, 0);
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("applies to --method"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace regrasp::testing
