@@ -4,6 +4,7 @@
 
 #include "core/progress.h"
 #include "core/union_volume.h"
+#include "quadric/pair_separation.h"
 
 #include <tbb/parallel_for.h>
 
@@ -48,10 +49,10 @@ CellStatus cell_status(PieceStatus s) {
 
 // Piece decisions made, by what kind of piece and by the path that settled them.
 struct Counts {
-  std::uint64_t fast = 0, algebraic = 0, cell_pieces = 0, face_pieces = 0, link_pieces = 0, pruned = 0;
+  std::uint64_t fast = 0, algebraic = 0, cell_pieces = 0, face_pieces = 0, link_pieces = 0, pruned = 0, separated = 0;
   void add(const Counts& o) {
     fast += o.fast, algebraic += o.algebraic, cell_pieces += o.cell_pieces, face_pieces += o.face_pieces;
-    link_pieces += o.link_pieces, pruned += o.pruned;
+    link_pieces += o.link_pieces, pruned += o.pruned, separated += o.separated;
   }
   void path(const PieceDecision& d) { ++(d.path == DecisionPath::fast ? fast : algebraic); }
 };
@@ -66,6 +67,51 @@ PieceCertificate certificate_of(const PieceDecision& d, std::string sides) {
   c.tangency = d.tangency;
   c.path = d.path == DecisionPath::fast ? "fast" : "algebraic";
   return c;
+}
+
+// Separating directions (quadric/pair_separation.h) of every pair of factors of two different faces.
+class PairSeparations {
+ public:
+  PairSeparations(const Polyhedron& polyhedron, const Rational& mu) : factors_(2 * polyhedron.faces.size()) {
+    table_.resize(factors_ * factors_);
+    tbb::parallel_for(std::size_t{0}, factors_, [&](std::size_t i) {
+      for (std::size_t j = i + 1; j < factors_; ++j)
+        if (i / 2 != j / 2) table_[i * factors_ + j] = separating_direction(polyhedron, mu, factor(i), factor(j));
+    });
+  }
+  // For factors of faces a < b: w with (w, -w) proving P_a ∩ P_b empty, if one was found.
+  const std::optional<Vec3q>& get(PieceFace a, PieceFace b) const { return table_[index(a) * factors_ + index(b)]; }
+
+  // The first pair (k < l in piece order) of a piece's factors that is separated, with its direction.
+  struct Hit {
+    std::size_t k, l;
+    Vec3q w;
+  };
+  std::optional<Hit> find(const std::vector<PieceFace>& piece) const {
+    for (std::size_t k = 0; k < piece.size(); ++k)
+      for (std::size_t l = k + 1; l < piece.size(); ++l)
+        if (const std::optional<Vec3q>& w = get(piece[k], piece[l])) return Hit{k, l, *w};
+    return std::nullopt;
+  }
+
+ private:
+  static PieceFace factor(std::size_t i) { return {i / 2, i % 2 ? Side::below : Side::above}; }
+  static std::size_t index(PieceFace f) { return 2 * f.face + (f.side == Side::below); }
+
+  std::size_t factors_;
+  std::vector<std::optional<Vec3q>> table_;
+};
+
+// A piece proved empty by a separated pair of its factors: w, -w on them and 0 elsewhere is its certificate.
+PieceDecision separated_piece(const PairSeparations::Hit& hit, std::size_t factors) {
+  PieceDecision d;
+  d.status = PieceStatus::empty;
+  d.path = DecisionPath::fast;
+  DualCertificate c{std::vector<Vec3q>(factors)};
+  c.w[hit.k] = hit.w;
+  c.w[hit.l] = -hit.w;
+  d.certificate = std::move(c);
+  return d;
 }
 
 // A decided cell, with what the link pass needs.
@@ -115,13 +161,25 @@ std::size_t count_components(const PieceDecider& decider, const Combo& combo, co
   return components;
 }
 
-CellResult decide_cell(const PieceDecider& decider, const Combo& combo, bool keep) {
+// Decides a piece, unless a separated pair of its factors proves it empty.
+PieceDecision decide_piece(const PieceDecider& decider, const PairSeparations& separations,
+                           const std::vector<PieceFace>& piece, std::uint64_t& decided, Counts& counts) {
+  if (const auto hit = separations.find(piece)) {
+    ++counts.separated;
+    return separated_piece(*hit, piece.size());
+  }
+  PieceDecision d = decider.decide(piece);
+  counts.path(d);
+  ++decided;
+  return d;
+}
+
+CellResult decide_cell(const PieceDecider& decider, const PairSeparations& separations, const Combo& combo,
+                       bool keep) {
   CellResult c;
   std::optional<Vec3q> touching_point;
   for (unsigned p = 0; p < 16; ++p) {
-    PieceDecision d = decider.decide(piece_of(combo, p));
-    c.counts.path(d);
-    ++c.counts.cell_pieces;
+    PieceDecision d = decide_piece(decider, separations, piece_of(combo, p), c.counts.cell_pieces, c.counts);
     c.pieces[p] = d.status;
     if (rank(d.status) > rank(c.status)) c.status = d.status;
     if (d.status == PieceStatus::interior) c.interior_points.push_back(*d.point);
@@ -167,7 +225,8 @@ std::size_t fifth_face(const Combo& end, const Combo& other) {
                        [&](std::size_t f) { return std::find(end.begin(), end.end(), f) == end.end(); });
 }
 
-LinkResult decide_link(const PieceDecider& decider, const std::vector<UnionVolume>& volumes,
+LinkResult decide_link(const PieceDecider& decider, const PairSeparations& separations,
+                       const std::vector<UnionVolume>& volumes,
                        const std::vector<Combo>& combos, const std::vector<CellResult>& cells, std::size_t a,
                        std::size_t b, bool keep) {
   LinkResult l;
@@ -210,9 +269,7 @@ LinkResult decide_link(const PieceDecider& decider, const std::vector<UnionVolum
       ++l.counts.pruned;
       continue;
     }
-    PieceDecision d = decider.decide(piece_of(faces, p));
-    l.counts.path(d);
-    ++l.counts.link_pieces;
+    PieceDecision d = decide_piece(decider, separations, piece_of(faces, p), l.counts.link_pieces, l.counts);
     if (rank(d.status) > rank(l.status)) l.status = d.status;
     if (d.status == PieceStatus::interior) {
       l.witness = d.point;
@@ -252,6 +309,7 @@ SwitchingGraph build_exact(const Polyhedron& polyhedron, const Rational& mu, std
 
   auto start = std::chrono::steady_clock::now();
   const PieceDecider decider(polyhedron, mu, options.mode);
+  const PairSeparations separations(polyhedron, mu);
   std::vector<UnionVolume> volumes;
   for (std::size_t f = 0; f < polyhedron.faces.size(); ++f) volumes.emplace_back(polyhedron, f, mu);
 
@@ -259,7 +317,7 @@ SwitchingGraph build_exact(const Polyhedron& polyhedron, const Rational& mu, std
   {
     Progress progress("exact cells", combos.size(), !options.progress);
     tbb::parallel_for(std::size_t{0}, combos.size(), [&](std::size_t i) {
-      cells[i] = decide_cell(decider, combos[i], options.certificates);
+      cells[i] = decide_cell(decider, separations, combos[i], options.certificates);
       progress.advance(1);
     });
   }
@@ -303,7 +361,7 @@ SwitchingGraph build_exact(const Polyhedron& polyhedron, const Rational& mu, std
   {
     Progress progress("exact links", candidates.size(), !options.progress);
     tbb::parallel_for(std::size_t{0}, candidates.size(), [&](std::size_t l) {
-      links[l] = decide_link(decider, volumes, combos, cells, candidates[l].first, candidates[l].second,
+      links[l] = decide_link(decider, separations, volumes, combos, cells, candidates[l].first, candidates[l].second,
                              options.certificates);
       progress.advance(1);
     });
@@ -330,6 +388,7 @@ SwitchingGraph build_exact(const Polyhedron& polyhedron, const Rational& mu, std
   g.stats["face_pieces"] = counts.face_pieces;
   g.stats["link_pieces"] = counts.link_pieces;
   g.stats["pieces_pruned"] = counts.pruned;
+  g.stats["pieces_separated"] = counts.separated;
   g.stats["cells_disconnected"] = disconnected;
   return g;
 }

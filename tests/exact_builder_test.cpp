@@ -81,7 +81,7 @@ TEST(ExactGraph, TruncatedOctahedronEveryCellAndLinkInterior) {
     EXPECT_TRUE(strictly_inside(u, link_faces(key), *link.witness));
   }
   EXPECT_EQ(g.stats.at("link_candidates"), g.links.size());
-  EXPECT_EQ(g.stats.at("cell_pieces"), 16 * combos.size());
+  EXPECT_EQ(g.stats.at("cell_pieces") + g.stats.at("pieces_separated"), 16 * combos.size());
 }
 
 // Every certificate of an empty or touching cell or link re-checked with SPEC §3's checker; interior ones carry none.
