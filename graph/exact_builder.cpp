@@ -114,11 +114,33 @@ PieceDecision separated_piece(const PairSeparations::Hit& hit, std::size_t facto
   return d;
 }
 
+// A point known to be strictly inside a piece, with its double form when every coordinate is exactly a
+// double (the fast path's points are): then UnionVolume's certified filter can test it without rationals.
+struct KnownPoint {
+  Vec3q exact;
+  std::optional<Vec3d> as_double;
+  explicit KnownPoint(const Vec3q& x) : exact(x) {
+    const Vec3d d{x.x.get_d(), x.y.get_d(), x.z.get_d()};
+    if (rational_from_double(d.x) == x.x && rational_from_double(d.y) == x.y && rational_from_double(d.z) == x.z)
+      as_double = d;
+  }
+};
+
+// x strictly inside U. The filter's `inside` certifies every clause of U's inequality with a margin, so x
+// is interior (papers/union-volume.md §3); `outside` certifies x not in U; else the exact locate decides.
+bool strictly_inside(const UnionVolume& u, const KnownPoint& x) {
+  if (x.as_double) {
+    const FilterVerdict v = u.filter()(*x.as_double);
+    if (v != FilterVerdict::uncertain) return v == FilterVerdict::inside;
+  }
+  return u.locate(x.exact) == Location::inside;
+}
+
 // A decided cell, with what the link pass needs.
 struct CellResult {
   PieceStatus status = PieceStatus::empty;
   std::array<PieceStatus, 16> pieces{};  // by sign pattern
-  std::vector<Vec3q> interior_points;    // the points of its interior pieces, in pattern order
+  std::vector<KnownPoint> interior_points;  // the points of its interior pieces, in pattern order
   std::optional<Vec3q> witness;
   std::size_t components = 0;
   std::vector<PieceDecision> decisions;  // all 16, kept with --certificates (pruned link pieces extend them)
@@ -182,11 +204,11 @@ CellResult decide_cell(const PieceDecider& decider, const PairSeparations& separ
     PieceDecision d = decide_piece(decider, separations, piece_of(combo, p), c.counts.cell_pieces, c.counts);
     c.pieces[p] = d.status;
     if (rank(d.status) > rank(c.status)) c.status = d.status;
-    if (d.status == PieceStatus::interior) c.interior_points.push_back(*d.point);
+    if (d.status == PieceStatus::interior) c.interior_points.emplace_back(*d.point);
     if (d.status == PieceStatus::touching && !touching_point && d.point) touching_point = d.point;
     if (keep) c.decisions.push_back(std::move(d));
   }
-  c.witness = !c.interior_points.empty() ? std::optional<Vec3q>(c.interior_points.front()) : touching_point;
+  c.witness = !c.interior_points.empty() ? std::optional<Vec3q>(c.interior_points.front().exact) : touching_point;
   c.components = count_components(decider, combo, c.pieces, c.counts);
   return c;
 }
@@ -234,10 +256,10 @@ LinkResult decide_link(const PieceDecider& decider, const PairSeparations& separ
   // strictly inside all five.
   for (auto [end, other] : {std::pair{a, b}, std::pair{b, a}}) {
     const UnionVolume& fifth = volumes[fifth_face(combos[end], combos[other])];
-    for (const Vec3q& x : cells[end].interior_points)
-      if (fifth.locate(x) == Location::inside) {
+    for (const KnownPoint& x : cells[end].interior_points)
+      if (strictly_inside(fifth, x)) {
         l.status = PieceStatus::interior;
-        l.witness = x;
+        l.witness = x.exact;
         l.by_reuse = true;
         return l;
       }
