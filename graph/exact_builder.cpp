@@ -252,19 +252,29 @@ LinkResult decide_link(const PieceDecider& decider, const PairSeparations& separ
                        const std::vector<Combo>& combos, const std::vector<CellResult>& cells, std::size_t a,
                        std::size_t b, bool keep) {
   LinkResult l;
-  // Reuse: a point strictly inside a piece of one cell and strictly inside the fifth union volume is
-  // strictly inside all five.
-  for (auto [end, other] : {std::pair{a, b}, std::pair{b, a}}) {
-    const UnionVolume& fifth = volumes[fifth_face(combos[end], combos[other])];
-    for (const KnownPoint& x : cells[end].interior_points)
-      if (strictly_inside(fifth, x)) {
+  const std::array<std::size_t, 5> faces = link_faces(make_link_key(combos[a], combos[b]));
+  // Reuse: a point strictly inside a piece of a cell on four of the five faces and strictly inside the
+  // fifth union volume is strictly inside all five. The two ends first, then any other combo among the
+  // five faces (by the face it leaves out).
+  std::vector<std::pair<std::size_t, std::size_t>> sources;  // (cell, the face it leaves out)
+  sources.emplace_back(a, fifth_face(combos[a], combos[b]));
+  sources.emplace_back(b, fifth_face(combos[b], combos[a]));
+  for (std::size_t drop = 0; drop < 5; ++drop) {
+    Combo four;
+    for (std::size_t k = 0, j = 0; k < 5; ++k)
+      if (k != drop) four[j++] = faces[k];
+    const auto at = std::lower_bound(combos.begin(), combos.end(), four);
+    const std::size_t c = static_cast<std::size_t>(at - combos.begin());
+    if (at != combos.end() && *at == four && c != a && c != b) sources.emplace_back(c, faces[drop]);
+  }
+  for (auto [cell, fifth] : sources)
+    for (const KnownPoint& x : cells[cell].interior_points)
+      if (strictly_inside(volumes[fifth], x)) {
         l.status = PieceStatus::interior;
         l.witness = x.exact;
         l.by_reuse = true;
         return l;
       }
-  }
-  const std::array<std::size_t, 5> faces = link_faces(make_link_key(combos[a], combos[b]));
   // Which end's empty sub-piece prunes a pattern (its certificate then serves the link piece).
   auto pruning_end = [&](unsigned pattern) -> std::optional<std::size_t> {
     for (std::size_t end : {a, b}) {
