@@ -4,6 +4,7 @@
 
 #include "core/progress.h"
 #include "core/union_volume.h"
+#include "quadric/algebraic_decision.h"
 #include "quadric/pair_separation.h"
 
 #include <tbb/parallel_for.h>
@@ -367,6 +368,19 @@ SwitchingGraph build_exact(const Polyhedron& polyhedron, const Rational& mu, std
     disconnected += r.components > 1;
   }
   g.timing["cells"] = seconds_since(start);
+
+  if (options.geometry) {
+    start = std::chrono::steady_clock::now();
+    const AlgebraicPieceDecider algebraic(polyhedron, mu);
+    std::vector<std::optional<CellGeometry>> geometry(combos.size());
+    Progress progress("exact geometry", combos.size(), !options.progress);
+    tbb::parallel_for(std::size_t{0}, combos.size(), [&](std::size_t i) {
+      if (cells[i].status != PieceStatus::empty) geometry[i] = algebraic.focus_cell_geometry(combos[i]);
+      progress.advance(1);
+    });
+    for (std::size_t i = 0; i < combos.size(); ++i) g.cells[combos[i]].geometry = std::move(geometry[i]);
+    g.timing["geometry"] = seconds_since(start);
+  }
 
   // Candidate links: pairs of accepted cells sharing three faces, found through their shared triples.
   start = std::chrono::steady_clock::now();

@@ -1,7 +1,8 @@
 // The exact graph against facts known without it: the truncated octahedron's centre lies strictly inside every
 // union volume (every cell and link interior); on random hulls every cell and link the sampling method
 // certifies is interior here, every witness is strictly inside by exact locate, every certificate passes
-// SPEC §3's independent checker; the graph does not depend on the thread count or on the decision mode.
+// SPEC §3's independent checker; the graph does not depend on the thread count (the decision mode:
+// exact_only_test.cpp).
 #include "core/combos.h"
 #include "core/random_polyhedron.h"
 #include "core/read_polyhedron.h"
@@ -184,33 +185,6 @@ TEST(ExactGraph, SameGraphForOneAndTwoThreads) {
     tbb::task_arena(2).execute([&] { two = build_exact(p, mu, combos, options); });
     EXPECT_FALSE(one.links.empty());
     EXPECT_TRUE(without_timing(one) == without_timing(two));
-  }
-}
-
-// The algebraic path alone (--exact-only) must reach the same statuses and components as the fast path.
-TEST(ExactGraph, FastAndAlgebraicOnlyAgreeOnBundledObjects) {
-  for (const char* name : {"tetrahedron.off", "octahedron.off", "cuboctahedron.off", "truncated-tetrahedron.off",
-                           "truncated-octahedron.off", "paper-a-14.off"}) {
-    SCOPED_TRACE(name);
-    const Polyhedron p = bundled(name);
-    const Rational mu(1, 5);
-    const std::vector<Combo> combos = combos_of(p, mu);
-    ExactOptions fast, algebraic;
-    fast.include_touching = algebraic.include_touching = true;
-    algebraic.mode = DecisionMode::algebraic_only;
-    const SwitchingGraph a = build_exact(p, mu, combos, fast), b = build_exact(p, mu, combos, algebraic);
-    EXPECT_EQ(std::get<std::string>(b.method.parameters.at("mode")), "algebraic_only");
-    ASSERT_EQ(a.cells.size(), b.cells.size());
-    for (const auto& [combo, cell] : a.cells) {
-      EXPECT_EQ(cell.status, b.cells.at(combo).status) << testing::PrintToString(combo);
-      EXPECT_EQ(cell.components, b.cells.at(combo).components) << testing::PrintToString(combo);
-    }
-    ASSERT_EQ(a.links.size(), b.links.size());
-    for (const auto& [key, link] : a.links) {
-      const Link* other = find_link(b, key.first, key.second);
-      ASSERT_NE(other, nullptr);
-      EXPECT_EQ(link.status, other->status);
-    }
   }
 }
 
