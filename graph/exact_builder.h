@@ -3,8 +3,9 @@
 //
 // A cell is interior if one of its 16 pieces is, touching if one is non-empty and none interior, else
 // empty; its components come from the face-polygon pieces between pieces one sign apart. A candidate link
-// (two accepted cells sharing three faces) is settled by a known interior point of either cell inside
-// the fifth union volume, else over its 32 pieces, skipping those with an empty four-face sub-piece.
+// (two accepted cells sharing three faces) is settled by a known interior point of a cell on four of its
+// five faces inside the remaining union volume, else over its 32 pieces, skipping those with an empty
+// four-face sub-piece. Pieces with two factors separated by a plane are empty without a decision.
 // Method, proofs and stats: papers/exact-graph.md; keys: papers/switching-graph-format.md.
 #pragma once
 
