@@ -71,6 +71,27 @@ TEST(ExactCommand, SameFileForOneAndTwoThreads) {
   EXPECT_EQ(without_timing(a), without_timing(b));
 }
 
+// Every certificate the builder writes (empty and touching cells and links, pruned and separated pieces
+// included) passes the independent `regrasp check`.
+TEST(ExactCommand, CertificatesPassTheChecker) {
+  const auto dir = scratch_directory("exact-certificates");
+  for (const char* name : {"paper-a-14.off", "random-20.off"}) {
+    SCOPED_TRACE(name);
+    const std::string object = source_path(std::string("data/objects/") + name), out = (dir / "g.json").string();
+    CommandResult r = run_regrasp("graph '" + object + "' --method exact --certificates --include-touching --quiet -o '" +
+                                  out + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json g = nlohmann::json::parse(read_text_file(out));
+    std::size_t listed = 0;
+    for (const auto& cell : g["cells"]) listed += cell.contains("pieces");
+    for (const auto& link : g["links"]) listed += link.contains("pieces");
+    EXPECT_GT(listed, 0u);
+    CommandResult check = run_regrasp("check '" + object + "' '" + out + "'");
+    EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(ExactCommand, ExactOptionsNeedTheExactMethod) {
   const auto dir = scratch_directory("exact-command");
   const std::string out = (dir / "g.json").string();
