@@ -129,11 +129,16 @@ std::string svg_plot(const PlotAxes& axes, const std::vector<PlotSeries>& series
   else
     for (double x : axes.x_ticks.empty() ? ticks(sx) : axes.x_ticks)
       if (x >= sx.lo && x <= sx.hi) xt.emplace_back(x, tick_label(x));
+  double last_label = -1e9;  // a label closer than this to the previous one would overlap it: grid line only
   for (const auto& [x, label] : xt) {
     svg << "<line x1=\"" << number(px(x)) << "\" x2=\"" << number(px(x)) << "\" y1=\"" << kTop << "\" y2=\""
-        << kTop + kPlotH << "\" stroke=\"#e4e4e4\"/>"
-        << "<text x=\"" << number(px(x)) << "\" y=\"" << kTop + kPlotH + 16 << "\" text-anchor=\"middle\">"
-        << html_escape(label) << "</text>\n";
+        << kTop + kPlotH << "\" stroke=\"#e4e4e4\"/>";
+    if (px(x) - last_label >= 7.0 * static_cast<double>(label.size()) + 8) {
+      svg << "<text x=\"" << number(px(x)) << "\" y=\"" << kTop + kPlotH + 16 << "\" text-anchor=\"middle\">"
+          << html_escape(label) << "</text>";
+      last_label = px(x);
+    }
+    svg << '\n';
   }
   svg << "<rect x=\"" << kLeft << "\" y=\"" << kTop << "\" width=\"" << kPlotW << "\" height=\"" << kPlotH
       << "\" fill=\"none\" stroke=\"#444\"/>\n"

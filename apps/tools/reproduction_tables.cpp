@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <iostream>
@@ -47,7 +48,7 @@ std::string range(const Spread& s) { return percent(s.mean) + " (" + percent(s.m
 
 std::string markdown(const std::vector<StudyObject>& objects, const StudyOptions& options, double seconds) {
   std::ostringstream out;
-  const std::size_t finest = options.facets.back();
+  const std::size_t finest = *std::max_element(options.facets.begin(), options.facets.end());
   const bool exact = !objects.empty() && objects.front().reference == "exact";
   const std::string ref = exact ? "exact" : "outer m=" + std::to_string(finest);
   out << "# The paper's Tables I–V beside ours, with a reference graph\n\n"
@@ -137,6 +138,8 @@ int main(int argc, char** argv) {
   StudyOptions options;
   app.add_option("--objects", directory, "directory of the bundled objects");
   app.add_option("--mu", mu_text, "friction coefficient (exact rational)");
+  app.add_option("--facets", options.facets, "facet counts of the faceted graphs (the largest outer one is the reference "
+                 "while there is no exact method)")->delimiter(',')->check(CLI::Range(std::size_t{3}, std::size_t{1024}));
   app.add_option("--seeds", options.seeds, "sampling runs per size (seeds 1..N)")->check(CLI::PositiveNumber);
   app.add_option("-o,--output", output, "Markdown file to write");
   app.add_option("--report", report, "also write the study's HTML report to this directory");
