@@ -1,5 +1,5 @@
 // The sandwich theorem (SPEC §4) as tests: for every bundled object but random-400 and for 50 random hulls,
-// m in {4, 8, 16, 32}, inner(m) graph ⊆ outer(m) graph for cells and links, and inner(m) ⊆ inner(2m),
+// m in {4, 8, 16, 32}, inner(m) graph ⊆ exact graph ⊆ outer(m) graph for cells and links, and inner(m) ⊆ inner(2m),
 // outer(2m) ⊆ outer(m) wherever the pyramids of the faces involved nest — checked exactly here first, from
 // the pyramids' generators and facets, not assumed.
 //
@@ -12,6 +12,7 @@
 #include "core/combos.h"
 #include "core/random_polyhedron.h"
 #include "core/read_polyhedron.h"
+#include "graph/exact_builder.h"
 #include "graph/faceted_builder.h"
 #include "quadric/faceted_pyramid.h"
 
@@ -113,10 +114,15 @@ Tally check_object(const Polyhedron& p, const Rational& mu, const std::vector<Co
   for (std::size_t m : kFacets)
     for (PyramidKind side : {PyramidKind::inner, PyramidKind::outer})
       graphs[{m, side}] = build_faceted(p, mu, combos, {m, side, nullptr});
+  // Touching cells make link candidates too, so every link non-empty in the inner graph is listed here.
+  ExactOptions exact_options;
+  exact_options.include_touching = true;
+  const SwitchingGraph exact = build_exact(p, mu, combos, exact_options);
   const std::vector<bool> every(p.faces.size(), true);
   for (std::size_t m : kFacets) {
     SCOPED_TRACE("m = " + std::to_string(m));
-    expect_inside(graphs[{m, PyramidKind::inner}], graphs[{m, PyramidKind::outer}], every, "inner ⊆ outer", tally);
+    expect_inside(graphs[{m, PyramidKind::inner}], exact, every, "inner ⊆ exact", tally);
+    expect_inside(exact, graphs[{m, PyramidKind::outer}], every, "exact ⊆ outer", tally);
     if (m == kFacets.back()) continue;
     for (PyramidKind side : {PyramidKind::inner, PyramidKind::outer}) {
       const std::vector<bool> nested = nested_faces(p, mu, m, side);
