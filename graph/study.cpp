@@ -6,6 +6,7 @@
 #include "core/progress.h"
 #include "core/read_polyhedron.h"
 #include "core/sampling_region.h"
+#include "graph/exact_builder.h"
 #include "graph/faceted_builder.h"
 #include "graph/sampling_builder.h"
 
@@ -74,17 +75,18 @@ void log_run(const ObjectContext& c, const StudyRun& run) {
 
 void study_object(const ObjectContext& c) {
   const StudyOptions& o = c.options;
-  // The reference first: every other graph is compared with it as soon as it is built.
-  const std::size_t finest = *std::max_element(o.facets.begin(), o.facets.end());
-  // Inner graphs inherit the reference's empty cells and links (inner ⊆ exact ⊆ outer); outer graphs try
-  // the inner graph's witnesses of the same m first.
-  const SwitchingGraph reference = faceted(c, finest, PyramidKind::outer, nullptr, nullptr);
+  // The exact graph first, the reference every other graph is compared with as soon as it is built.
+  // Inner graphs inherit its empty cells and links (inner ⊆ exact ⊆ outer); outer graphs try its
+  // witnesses first (strictly inside the true volumes, checked exactly against the faceted ones).
+  const SwitchingGraph reference = timed_build(c, [&] { return build_exact(c.polyhedron, o.mu, c.combos, {}); });
+  if (o.keep) o.keep(reference);
   c.result.reference = describe_method(reference.method);
+  c.result.runs.push_back(record(reference, reference));
+  log_run(c, c.result.runs.back());
   for (std::size_t m : o.facets) {
-    const SwitchingGraph inner = faceted(c, m, PyramidKind::inner, &reference, nullptr);
-    c.result.runs.push_back(record(reference, inner));
+    c.result.runs.push_back(record(reference, faceted(c, m, PyramidKind::inner, &reference, nullptr)));
     log_run(c, c.result.runs.back());
-    c.result.runs.push_back(record(reference, m == finest ? reference : faceted(c, m, PyramidKind::outer, nullptr, &inner)));
+    c.result.runs.push_back(record(reference, faceted(c, m, PyramidKind::outer, nullptr, &reference)));
     log_run(c, c.result.runs.back());
   }
 

@@ -1,6 +1,6 @@
 // The correctness study of issue 5 (SPEC §4) on a set of objects: faceted inner and outer graphs for
 // several m and sampling graphs for several sizes × seeds, each compared with the object's reference graph
-// (graph_comparison.h) — the outer faceted graph of the largest m, which contains the exact graph.
+// (graph_comparison.h) — the exact graph (graph/exact_builder.h), the ground truth the paper did not have.
 //
 // Inputs: object files, StudyOptions. Outputs: per object its counts and one StudyRun per graph built
 // (interior cells and links, the comparison with the reference, wall seconds of the builder).

@@ -173,6 +173,8 @@ std::vector<std::pair<std::string, std::string>> study_plots(const std::vector<S
     const std::vector<double> facets = axis_values(objects, "faceted", "facets"),
                               samples = axis_values(objects, "sampling", "samples");
     int colour = 0;
+    series.push_back(time_series(objects, "exact", colour++, false,
+                                 [](const StudyRun& r) { return r.method.name == "exact"; }));
     for (double m : {facets.front(), facets.back()})
       for (const char* side : {"inner", "outer"})
         series.push_back(time_series(objects, "faceted m=" + fixed(m, 0) + " " + side, colour++, side[0] == 'o',
@@ -210,8 +212,9 @@ void write_study_report(const std::string& directory, const std::vector<StudyObj
       "<p class=\"note\">mu = " + html_escape(to_string(options.mu)) + ". Faceted graphs for m = " + m_list +
       ", inner and outer; sampling graphs (the paper's region, the bounding cube scaled 4×) for N = " + n_list +
       " samples × " + std::to_string(options.seeds) + " seeds. Every graph is compared with its object's reference "
-      "(papers/comparison.md): missing and spurious are counted against it, recall is found / reference. The outer "
-      "faceted graph contains the exact graph, so against it a recall is a lower bound. Whole study: " +
+      "(papers/comparison.md): missing and spurious are counted against it, recall is found / reference. The reference is "
+      "the exact graph (every combo and candidate link decided exactly), so these are true recalls and errors. "
+      "Whole study: " +
       fixed(seconds, 1) + " s wall. Every run: <a href=\"runs.csv\">runs.csv</a>.</p>\n" +
       to_html(objects_table(objects)) + "<h2>Plots</h2>\n<div class=\"figures\">\n" + figures + "</div>\n" +
       "<h2>Sampling (summary over seeds)</h2>\n" + to_html(sampling_table(objects)) +

@@ -42,9 +42,14 @@ TEST(Study, TruncatedOctahedronEverythingIsFound) {
   const StudyObject& o = study[0];
   EXPECT_EQ(o.faces, 14u);
   EXPECT_EQ(o.combos, combos.size());
-  EXPECT_EQ(o.reference, "faceted m=8 outer");
-  ASSERT_EQ(o.runs.size(), 2u * 2u + 2u * 3u);  // faceted: 2 m x 2 sides; sampling: 2 sizes x 3 seeds
-  for (const StudyRun* r : runs_of(o, "faceted")) {
+  EXPECT_EQ(o.reference, "exact");
+  // exact; faceted: 2 m x 2 sides; sampling: 2 sizes x 3 seeds
+  ASSERT_EQ(o.runs.size(), 1u + 2u * 2u + 2u * 3u);
+  // The centre projects into every face, so every cell and link is interior (tests/exact_builder_test.cpp),
+  // for the exact graph and for the faceted ones at these m.
+  std::vector<const StudyRun*> decided = runs_of(o, "faceted");
+  decided.push_back(&o.runs.front());
+  for (const StudyRun* r : decided) {
     SCOPED_TRACE(describe_method(r->method));
     EXPECT_EQ(r->cells, combos.size());
     EXPECT_EQ(r->links, pairs);
@@ -65,7 +70,7 @@ TEST(Study, SamplingAndInnerHaveNothingSpuriousAndTheSummaryAgrees) {
     if (text_parameter(r, "side") == "outer") continue;
     EXPECT_EQ(r.comparison.cells.spurious, 0u);
     EXPECT_EQ(r.comparison.links.spurious, 0u);
-    EXPECT_EQ(r.comparison.cells.unconfirmed, 0u);  // the faceted reference lists every combo
+    EXPECT_EQ(r.comparison.cells.unconfirmed, 0u);  // the exact reference lists every combo
   }
   const std::vector<SamplingSummary> summary = sampling_summary(o);
   ASSERT_EQ(summary.size(), 2u);
