@@ -16,5 +16,8 @@ void add_compare_command(CLI::App& app);
 void add_check_command(CLI::App& app);
 // regrasp study OBJECT... --mu 1/5 -o DIR (study_command.cpp)
 void add_study_command(CLI::App& app);
+// regrasp plan OBJECT ... (plan_command.cpp) and regrasp verify-plan OBJECT plan.json (verify_plan_command.cpp)
+void add_plan_command(CLI::App& app);
+void add_verify_plan_command(CLI::App& app);
 
 }  // namespace regrasp::cli

@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   regrasp::cli::add_compare_command(app);
   regrasp::cli::add_check_command(app);
   regrasp::cli::add_study_command(app);
+  regrasp::cli::add_plan_command(app);
+  regrasp::cli::add_verify_plan_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

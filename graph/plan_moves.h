@@ -1,0 +1,56 @@
+// Finger moves of a plan (paper §III-B, §III-C): the slides that align a grasp while its concurrency point
+// moves from p to q inside one convex piece of a cell, and a recorder that turns moves into hand states.
+//
+// Alignment: the segment [p, q] is halved until every step (a, b) has, for each face, a known point of
+// R_i(a) ∩ R_i(b) (the nearest contact point of b if it lies in R_i(a), or that of a if it lies in R_i(b)).
+// A finger still inside R_i(b) stays; another slides, x0 fixed at a, to that overlap point (R_i(a) is
+// convex, so the whole slide stays in it). Then x0 moves on to b. At q each finger ends at its nearest
+// contact point c_i(q). Terminates when [p, q] lies in the interior of one piece (papers/plans.md §3).
+#pragma once
+
+#include "core/union_volume.h"
+#include "graph/plan.h"
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+namespace regrasp {
+
+// The union volumes of a grasp's four faces, in the grasp's slot order.
+using GraspVolumes = std::array<const UnionVolume*, 4>;
+
+struct Slide {
+  std::size_t slot = 0;  // which of the four faces
+  Vec3q to;
+  Vec3q x0;              // held fixed during the slide
+};
+
+// Inputs: volumes, positions[i] in R_i(p), p and q. Output: the slides, or nullopt when the halving needs
+// more than `max_steps` steps (the segment is not inside one piece's interior, or is too tight).
+std::optional<std::vector<Slide>> alignment_slides(const GraspVolumes& volumes, std::array<Vec3q, 4> positions,
+                                                   const Vec3q& p, const Vec3q& q, std::size_t max_steps = 4096);
+
+// c_i(x) for the four faces: the positions a grasp takes at a concurrency point x.
+std::array<Vec3q, 4> nearest_contacts(const GraspVolumes& volumes, const Vec3q& x);
+
+// Builds the states and moves of a plan, one move at a time.
+class HandRecorder {
+ public:
+  explicit HandRecorder(Plan& plan) : plan_(plan) {}
+  // The first state: the four contacts on fingers 1-4, finger 5 free.
+  void start(const std::array<FingerContact, 4>& contacts, const Vec3q& x0);
+  const HandState& current() const { return plan_.states.back(); }
+  // The finger on `face` (precondition: there is one).
+  std::size_t finger_on(std::size_t face) const;
+
+  void slide(std::size_t finger, const Vec3q& to, const Vec3q& x0);
+  // Switching at q (paper §III-B): place the free finger on `enter` at `at`, then lift the finger on `leave`.
+  void switch_faces(std::size_t leave, std::size_t enter, const Vec3q& at, const Vec3q& q);
+
+ private:
+  Plan& plan_;
+};
+
+}  // namespace regrasp

@@ -1,0 +1,346 @@
+#include "graph/plan_search.h"
+
+#include "core/contact_region.h"
+#include "core/face_regions.h"
+#include "core/theta_spanning.h"
+
+#include <boost/graph/connected_components.hpp>
+#include <boost/graph/dijkstra_shortest_paths.hpp>
+#include <boost/property_map/function_property_map.hpp>
+
+#include <algorithm>
+#include <limits>
+#include <sstream>
+
+namespace regrasp {
+namespace {
+
+constexpr std::uint64_t kInfinite = std::numeric_limits<std::uint64_t>::max();
+// --fewest-switchings: one switching outweighs any number of slides a plan can have.
+constexpr std::uint64_t kSwitchingWeight = std::uint64_t{1} << 40;
+
+std::string combo_text(const Combo& c) {
+  return "{" + std::to_string(c[0]) + "," + std::to_string(c[1]) + "," + std::to_string(c[2]) + "," +
+         std::to_string(c[3]) + "}";
+}
+
+// The one face of `a` that is not in `b` (precondition: they share three faces).
+std::size_t face_not_in(const Combo& a, const Combo& b) {
+  for (std::size_t f : a)
+    if (std::find(b.begin(), b.end(), f) == b.end()) return f;
+  return a[0];
+}
+
+std::vector<std::string> split(const std::string& text, const std::string& separators) {
+  std::vector<std::string> parts;
+  std::string current;
+  for (char ch : text) {
+    if (separators.find(ch) != std::string::npos) {
+      if (!current.empty()) parts.push_back(current);
+      current.clear();
+    } else {
+      current += ch;
+    }
+  }
+  if (!current.empty()) parts.push_back(current);
+  return parts;
+}
+
+std::size_t parse_face_id(const std::string& text, const std::string& what) {
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || text.size() > 9)
+    throw InputError(what + ": '" + text + "' is not a face id");
+  return std::stoul(text);
+}
+
+struct Found {
+  std::size_t node;
+};
+
+}  // namespace
+
+GraspSpec parse_grasp_spec(const std::string& text, const std::string& what) {
+  GraspSpec spec;
+  if (text.find(':') == std::string::npos) {
+    std::vector<std::string> ids = split(text, ", ");
+    if (ids.size() != 4) throw InputError(what + ": '" + text + "' is neither a combo a,b,c,d nor four contacts F:x,y,z");
+    Combo c{};
+    for (std::size_t i = 0; i < 4; ++i) c[i] = parse_face_id(ids[i], what);
+    std::sort(c.begin(), c.end());
+    spec.combo = c;
+    return spec;
+  }
+  std::vector<std::string> contacts = split(text, " ;");
+  if (contacts.size() != 4) throw InputError(what + ": expected four contacts F:x,y,z, got " + std::to_string(contacts.size()));
+  std::array<FingerContact, 4> out;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const std::size_t colon = contacts[i].find(':');
+    if (colon == std::string::npos) throw InputError(what + ": contact '" + contacts[i] + "' is not F:x,y,z");
+    out[i].face = parse_face_id(contacts[i].substr(0, colon), what);
+    std::vector<std::string> xyz = split(contacts[i].substr(colon + 1), ",");
+    if (xyz.size() != 3) throw InputError(what + ": contact '" + contacts[i] + "' needs three coordinates");
+    std::array<Rational, 3> c;
+    for (std::size_t k = 0; k < 3; ++k) {
+      std::optional<Rational> q = parse_rational(xyz[k]);
+      if (!q) throw InputError(what + ": '" + xyz[k] + "' in contact '" + contacts[i] + "' is not a rational");
+      c[k] = *q;
+    }
+    out[i].point = {c[0], c[1], c[2]};
+  }
+  spec.contacts = out;
+  return spec;
+}
+
+PlanRoadmap::PlanRoadmap(const Polyhedron& polyhedron, const SwitchingGraph& graph)
+    : polyhedron_(polyhedron), mu_(graph.mu), method_(graph.method.name), object_(graph.object) {
+  for (std::size_t f = 0; f < polyhedron.faces.size(); ++f) union_volumes_.emplace_back(polyhedron, f, mu_);
+  const AdjacencyGraph cell_graph = adjacency_graph(graph);
+  components_.assign(boost::num_vertices(cell_graph), 0);
+  if (!components_.empty()) boost::connected_components(cell_graph, components_.data());
+  for (std::size_t v = 0; v < boost::num_vertices(cell_graph); ++v) {
+    cells_.push_back(cell_graph[v].combo);
+    cell_index_.emplace(cell_graph[v].combo, v);
+    witnesses_.push_back(find_cell(graph, cell_graph[v].combo)->witness);
+  }
+  // Witness nodes first, so a cell's witness is the hub of its piece.
+  for (std::size_t c = 0; c < cells_.size(); ++c)
+    if (witnesses_[c]) add_node({c, *witnesses_[c], std::nullopt, piece_pattern(c, *witnesses_[c])});
+  for (auto [e, end] = boost::edges(cell_graph); e != end; ++e) {
+    const LinkKey& key = cell_graph[*e].link;
+    const Link* link = find_link(graph, key.first, key.second);
+    if (!link->witness) continue;
+    const std::size_t a = cell_index_.at(key.first), b = cell_index_.at(key.second);
+    const std::size_t na = add_node({a, *link->witness, key.second, piece_pattern(a, *link->witness)});
+    const std::size_t nb = add_node({b, *link->witness, key.first, piece_pattern(b, *link->witness)});
+    add_arc(na, nb, true);
+    add_arc(nb, na, true);
+  }
+}
+
+GraspVolumes PlanRoadmap::volumes(std::size_t cell) const {
+  const Combo& c = cells_[cell];
+  return {&union_volumes_[c[0]], &union_volumes_[c[1]], &union_volumes_[c[2]], &union_volumes_[c[3]]};
+}
+
+std::uint32_t PlanRoadmap::piece_pattern(std::size_t cell, const Vec3q& x) const {
+  std::uint32_t pattern = 0;
+  const GraspVolumes v = volumes(cell);
+  for (std::size_t i = 0; i < 4; ++i) {
+    if (v[i]->locate(x) != Location::inside) return kAlone;
+    const int s = sgn(scaled_height(v[i]->polygon(), x));
+    if (s == 0) return kAlone;
+    if (s < 0) pattern |= 1u << i;
+  }
+  return pattern;
+}
+
+std::size_t PlanRoadmap::add_node(Node node) {
+  const std::size_t id = boost::add_vertex(roadmap_);
+  nodes_.push_back(node);
+  if (node.pattern != kAlone) {
+    auto [hub, fresh] = hubs_.emplace(std::pair{node.cell, node.pattern}, id);
+    if (!fresh) {
+      add_arc(id, hub->second, false);
+      add_arc(hub->second, id, false);
+    }
+  }
+  return id;
+}
+
+void PlanRoadmap::add_arc(std::size_t from, std::size_t to, bool switching) {
+  boost::add_edge(from, to, Arc{switching, arc_ends_.size()}, roadmap_);
+  arc_ends_.emplace_back(from, to);
+  alignment_cost_.emplace_back();
+}
+
+std::uint64_t PlanRoadmap::alignment_cost(std::size_t arc_id) {
+  std::optional<std::uint64_t>& cost = alignment_cost_[arc_id];
+  if (!cost) {
+    const Node& from = nodes_[arc_ends_[arc_id].first];
+    const Node& to = nodes_[arc_ends_[arc_id].second];
+    const GraspVolumes v = volumes(from.cell);
+    auto slides = alignment_slides(v, nearest_contacts(v, from.point), from.point, to.point);
+    cost = slides ? slides->size() : kInfinite;
+  }
+  return *cost;
+}
+
+std::optional<std::size_t> PlanRoadmap::component(const Combo& combo) const {
+  auto it = cell_index_.find(combo);
+  if (it == cell_index_.end()) return std::nullopt;
+  return components_[it->second];
+}
+
+GraspCheck PlanRoadmap::check(const std::array<FingerContact, 4>& contacts) const {
+  Combo faces{contacts[0].face, contacts[1].face, contacts[2].face, contacts[3].face};
+  std::sort(faces.begin(), faces.end());
+  std::vector<Vec3q> candidates;
+  if (auto it = cell_index_.find(faces); it != cell_index_.end() && witnesses_[it->second])
+    candidates.push_back(*witnesses_[it->second]);
+  return check_grasp(polyhedron_, mu_, contacts, candidates);
+}
+
+std::array<FingerContact, 4> PlanRoadmap::placement(const Combo& combo) const {
+  const std::size_t cell = cell_index_.at(combo);
+  const std::array<Vec3q, 4> c = nearest_contacts(volumes(cell), *witnesses_[cell]);
+  return {FingerContact{combo[0], c[0]}, FingerContact{combo[1], c[1]}, FingerContact{combo[2], c[2]},
+          FingerContact{combo[3], c[3]}};
+}
+
+PlanRoadmap::Endpoint PlanRoadmap::resolve(const GraspSpec& spec, bool is_start) const {
+  using Kind = PlanFailure::Kind;
+  const Kind invalid = is_start ? Kind::invalid_start : Kind::invalid_goal;
+  const std::string what = is_start ? "start" : "goal";
+  Endpoint end;
+  if (spec.combo) {
+    const Combo& c = *spec.combo;
+    for (std::size_t f : c)
+      if (f >= polyhedron_.faces.size())
+        throw PlanFailure(invalid, what + ": face " + std::to_string(f) + " does not exist (the object has " +
+                                       std::to_string(polyhedron_.faces.size()) + " faces)");
+    if (std::adjacent_find(c.begin(), c.end()) != c.end())
+      throw PlanFailure(invalid, what + ": combo " + combo_text(c) + " repeats a face");
+    std::array<Vec3q, 4> normals{polyhedron_.faces[c[0]].normal, polyhedron_.faces[c[1]].normal,
+                                 polyhedron_.faces[c[2]].normal, polyhedron_.faces[c[3]].normal};
+    if (!theta_positively_spans(normals, mu_)) {
+      PlanFailure failure(invalid, what + ": not theta-spanning: " + combo_text(c) + " is not a combo at mu = " + to_string(mu_));
+      failure.defect = GraspDefect::not_theta_spanning;
+      throw failure;
+    }
+    auto it = cell_index_.find(c);
+    if (it == cell_index_.end() || !witnesses_[it->second])
+      throw PlanFailure(Kind::unreachable, what + ": combo " + combo_text(c) + " is not an interior cell of this graph (" +
+                                               method_ + ")");
+    end.cell = it->second;
+    end.x0 = *witnesses_[end.cell];
+    end.contacts = placement(c);
+  } else {
+    const GraspCheck check_result = check(*spec.contacts);
+    if (check_result.defect != GraspDefect::none) {
+      PlanFailure failure(invalid, what + ": " + to_string(check_result.defect) + ": " + check_result.message);
+      failure.defect = check_result.defect;
+      throw failure;
+    }
+    end.contacts = *spec.contacts;
+    end.x0 = *check_result.x0;
+    Combo faces{end.contacts[0].face, end.contacts[1].face, end.contacts[2].face, end.contacts[3].face};
+    std::sort(faces.begin(), faces.end());
+    auto it = cell_index_.find(faces);
+    if (it == cell_index_.end())
+      throw PlanFailure(Kind::unreachable, what + ": the grasp is valid but its cell " + combo_text(faces) +
+                                               " is not an interior cell of this graph (" + method_ + ")");
+    end.cell = it->second;
+  }
+  const std::uint32_t pattern = piece_pattern(end.cell, end.x0);
+  if (auto hub = hubs_.find({end.cell, pattern}); pattern != kAlone && hub != hubs_.end()) end.hub = hub->second;
+  return end;
+}
+
+void PlanRoadmap::append_alignment(HandRecorder& recorder, std::size_t cell, const Vec3q& p, const Vec3q& q) const {
+  if (p == q) return;
+  const GraspVolumes v = volumes(cell);
+  std::array<Vec3q, 4> positions;
+  for (std::size_t i = 0; i < 4; ++i) positions[i] = recorder.current().fingers[recorder.finger_on(cells_[cell][i])]->point;
+  auto slides = alignment_slides(v, positions, p, q);
+  if (!slides) throw std::logic_error("plan: an alignment the search accepted failed");
+  for (const Slide& s : *slides) recorder.slide(recorder.finger_on(cells_[cell][s.slot]), s.to, s.x0);
+}
+
+Plan PlanRoadmap::plan(const GraspSpec& start_spec, const GraspSpec& goal_spec, const PlanOptions& options) {
+  using Kind = PlanFailure::Kind;
+  const Endpoint start = resolve(start_spec, true);
+  const Endpoint goal = resolve(goal_spec, false);
+
+  Plan plan;
+  plan.object = object_;
+  plan.mu = mu_;
+  plan.graph_method = method_;
+  HandRecorder recorder(plan);
+  recorder.start(start.contacts, start.x0);
+  plan.cells.push_back(cells_[start.cell]);
+  // Fingers to their nearest contact points of x0 (the roadmap's convention at every node).
+  const std::array<Vec3q, 4> c0 = nearest_contacts(volumes(start.cell), start.x0);
+  for (std::size_t i = 0; i < 4; ++i) {
+    const std::size_t finger = recorder.finger_on(cells_[start.cell][i]);
+    if (!(recorder.current().fingers[finger]->point == c0[i])) recorder.slide(finger, c0[i], start.x0);
+  }
+  if (goal_spec.combo && goal.cell == start.cell) return plan;
+
+  auto unreachable = [&](const std::string& why) {
+    std::ostringstream message;
+    message << "goal unreachable: " << why << "; start cell " << combo_text(cells_[start.cell]) << " is in component "
+            << components_[start.cell] << ", goal cell " << combo_text(cells_[goal.cell]) << " in component "
+            << components_[goal.cell] << " of the switching graph";
+    PlanFailure failure(Kind::unreachable, message.str());
+    failure.start_component = components_[start.cell];
+    failure.goal_component = components_[goal.cell];
+    return failure;
+  };
+  if (!start.hub || !goal.hub)
+    throw unreachable(std::string("the ") + (start.hub ? "goal" : "start") +
+                      " concurrency point shares its convex piece with no node of its cell");
+
+  const std::size_t n = boost::num_vertices(roadmap_);
+  std::vector<std::size_t> predecessor(n);
+  std::vector<std::uint64_t> distance(n, kInfinite);
+  auto weight = boost::make_function_property_map<Roadmap::edge_descriptor, std::uint64_t>(
+      [this, &options](const Roadmap::edge_descriptor& e) -> std::uint64_t {
+        const Arc& arc = roadmap_[e];
+        if (arc.switching) return 2 + (options.fewest_switchings ? kSwitchingWeight : 0);
+        return alignment_cost(arc.id);
+      });
+  auto is_target = [&](std::size_t v) {
+    return goal_spec.combo ? nodes_[v].cell == goal.cell : v == *goal.hub;
+  };
+  struct Visitor : boost::default_dijkstra_visitor {
+    std::function<bool(std::size_t)> target;
+    void examine_vertex(std::size_t v, const Roadmap&) const {
+      if (target(v)) throw Found{v};
+    }
+  } visitor;
+  visitor.target = is_target;
+  std::optional<std::size_t> reached;
+  try {
+    boost::dijkstra_shortest_paths(
+        roadmap_, *start.hub,
+        boost::predecessor_map(predecessor.data())
+            .distance_map(distance.data())
+            .weight_map(weight)
+            .distance_inf(kInfinite)
+            .distance_zero(std::uint64_t{0})
+            .visitor(visitor));
+  } catch (const Found& found) {
+    reached = found.node;
+  }
+  if (!reached || distance[*reached] == kInfinite) {
+    const bool same = components_[start.cell] == components_[goal.cell];
+    throw unreachable(same ? "no path of same-piece alignments and switchings joins them (papers/plans.md §4)"
+                           : "start and goal lie in different components");
+  }
+  std::vector<std::size_t> path{*reached};
+  while (path.back() != *start.hub) path.push_back(predecessor[path.back()]);
+  std::reverse(path.begin(), path.end());
+
+  append_alignment(recorder, start.cell, start.x0, nodes_[path.front()].point);
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    const Node& u = nodes_[path[k]];
+    const Node& v = nodes_[path[k + 1]];
+    if (u.cell == v.cell) {
+      append_alignment(recorder, u.cell, u.point, v.point);
+      continue;
+    }
+    const std::size_t leave = face_not_in(cells_[u.cell], cells_[v.cell]);
+    const std::size_t enter = face_not_in(cells_[v.cell], cells_[u.cell]);
+    recorder.switch_faces(leave, enter, nearest_contact_point(union_volumes_[enter], v.point), v.point);
+    plan.cells.push_back(cells_[v.cell]);
+  }
+  if (goal_spec.contacts) {
+    append_alignment(recorder, goal.cell, nodes_[path.back()].point, goal.x0);
+    for (const FingerContact& c : goal.contacts) {
+      const std::size_t finger = recorder.finger_on(c.face);
+      if (!(recorder.current().fingers[finger]->point == c.point)) recorder.slide(finger, c.point, goal.x0);
+    }
+  }
+  return plan;
+}
+
+}  // namespace regrasp
