@@ -233,7 +233,7 @@ class Verifier {
     }
     const WrenchClosure closure = wrench_closure(wrenches);
     v.pyramid_closure = closure.closure;
-    v.pyramid_t = closure.in_hull ? closure.t.get_d() : -1;
+    v.pyramid_t = closure.positive_combination ? closure.t.get_d() : -1;
     v.quality = ferrari_canny(unit_wrenches);
   }
 

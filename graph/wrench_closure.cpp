@@ -44,31 +44,26 @@ std::size_t rank(std::vector<Wrench> rows) {
 
 WrenchClosure wrench_closure(const std::vector<Wrench>& wrenches) {
   if (wrenches.empty()) throw std::invalid_argument("wrench_closure: no wrenches");
+  // Homogeneous form: some l with every l_j > 0 and sum l_j w_j = 0 exists iff one with every l_j >= 1 does
+  // (scale it). Six equality rows and bounds only; minimising sum l_j gives the margin 1 / sum l_j.
   const int n = static_cast<int>(wrenches.size());
-  const int t = n;  // variables l_0..l_{n-1}, t
-  Program lp(CGAL::EQUAL, true, ET(0), false, ET(0));
-  lp.set_l(t, false);
-  lp.set_u(t, true, ET(1));
-  lp.set_c(t, ET(-1));
+  Program lp(CGAL::EQUAL, true, ET(1), false, ET(0));
   for (int j = 0; j < n; ++j) {
     const std::array<Integer, 6> w = integer_wrench(wrenches[j]);
     for (int r = 0; r < 6; ++r) lp.set_a(j, r, et(w[r]));
-    lp.set_a(j, 6, ET(1));
-    lp.set_a(j, 7 + j, ET(1));
-    lp.set_a(t, 7 + j, ET(-1));
-    lp.set_r(7 + j, CGAL::LARGER);
+    lp.set_c(j, ET(1));
   }
-  lp.set_b(6, ET(1));
+  for (int r = 0; r < 6; ++r) lp.set_b(r, ET(0));
   const CGAL::Quadratic_program_solution<ET> s = CGAL::solve_linear_program(lp, ET());
   WrenchClosure out;
   out.rank = rank(wrenches);
-  if (s.is_infeasible()) return out;  // the origin is not even in the hull
-  if (!s.is_optimal()) throw std::logic_error("wrench_closure: the LP is bounded (t <= 1)");
-  out.in_hull = true;
-  const CGAL::Quotient<ET> value = *(s.variable_values_begin() + t);
-  out.t = Rational(Integer(value.numerator().mpz()), Integer(value.denominator().mpz()));
+  if (s.is_infeasible()) return out;  // no strictly positive combination is zero
+  if (!s.is_optimal()) throw std::logic_error("wrench_closure: the LP is bounded below by n");
+  out.positive_combination = true;
+  const CGAL::Quotient<ET> value = s.objective_value();
+  out.t = Rational(Integer(value.denominator().mpz()), Integer(value.numerator().mpz()));
   out.t.canonicalize();  // the solver's quotients are not reduced (shared/STACK.md)
-  out.closure = out.rank == 6 && sgn(out.t) > 0;
+  out.closure = out.rank == 6;
   return out;
 }
 

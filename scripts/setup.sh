@@ -7,6 +7,7 @@ packages=(
   libboost-dev libboost-graph-dev libtbb-dev
   libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  librsvg2-bin  # rsvg-convert: PNG copies of the plan pictures
 )
 missing=()
 for p in "${packages[@]}"; do
