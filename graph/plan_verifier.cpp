@@ -158,9 +158,11 @@ class Verifier {
       : poly_(poly), plan_(plan), options_(options), frame_(wrench_frame(poly)) {}
 
   PlanVerdict run() {
-    if (plan_.object.faces != poly_.faces.size() || plan_.object.hash != geometry_hash(poly_))
+    if (plan_.object.faces != poly_.faces.size() || plan_.object.hash != geometry_hash(poly_)) {
       error("object", "the plan is for another object (faces " + std::to_string(plan_.object.faces) + ", hash " +
                           plan_.object.hash + ")");
+      return verdict_;
+    }
     for (std::size_t k = 0; k < plan_.states.size(); ++k) verdict_.states.push_back(state(k));
     for (std::size_t k = 0; k < plan_.moves.size(); ++k) move(k);
     return verdict_;
