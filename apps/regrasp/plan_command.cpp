@@ -1,10 +1,11 @@
-// `regrasp plan OBJECT --mu 1/5 (--graph graph.json | --method sampling) --start GRASP --goal GOAL`: a regrasp
+// `regrasp plan OBJECT --mu 1/5 (--graph graph.json | --method exact|sampling) --start GRASP --goal GOAL`: a regrasp
 // plan (SPEC §6) written as regrasp-plan/1 (-o), as text (--text) and as pictures (--pictures DIR).
 #include "apps/regrasp/cli_common.h"
 #include "apps/regrasp/commands.h"
 #include "core/combos.h"
 #include "core/input_error.h"
 #include "core/sampling_region.h"
+#include "graph/exact_builder.h"
 #include "graph/graph_json.h"
 #include "graph/plan_json.h"
 #include "graph/plan_pictures.h"
@@ -38,8 +39,13 @@ SwitchingGraph graph_for(const PlanCommandOptions& o, const Polyhedron& polyhedr
     return g;
   }
   std::vector<Combo> combos = enumerate_combos(face_normals(polyhedron), mu);
-  SamplingOptions sampling{o.samples, 1, paper_sampling_region(polyhedron, 4), nullptr};
-  SwitchingGraph g = build_by_sampling(polyhedron, mu, std::move(combos), sampling);
+  SwitchingGraph g;
+  if (o.method == "exact") {
+    g = build_exact(polyhedron, mu, std::move(combos), ExactOptions{});
+  } else {
+    SamplingOptions sampling{o.samples, 1, paper_sampling_region(polyhedron, 4), nullptr};
+    g = build_by_sampling(polyhedron, mu, std::move(combos), sampling);
+  }
   g.object = object;
   return g;
 }
@@ -69,7 +75,7 @@ void add_plan_command(CLI::App& app) {
   add_mu_option(*command, options->mu);
   command->add_option("--graph", options->graph, "A switching graph of the object (regrasp-switching-graph/1)");
   command->add_option("--method", options->method, "Build the graph in-process instead")
-      ->check(CLI::IsMember({"sampling"}));
+      ->check(CLI::IsMember({"exact", "sampling"}));
   command->add_option("--samples", options->samples, "Samples of --method sampling")->capture_default_str();
   command->add_option("--start", options->start,
                       "Start grasp: four contacts 'F:x,y,z F:x,y,z F:x,y,z F:x,y,z' or a combo 'a,b,c,d'")
