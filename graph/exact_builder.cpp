@@ -58,17 +58,6 @@ struct Counts {
   void path(const PieceDecision& d) { ++(d.path == DecisionPath::fast ? fast : algebraic); }
 };
 
-PieceCertificate certificate_of(const PieceDecision& d, std::string sides) {
-  PieceCertificate c;
-  c.sides = std::move(sides);
-  c.status = cell_status(d.status);
-  c.point = d.point;
-  c.algebraic_point = d.algebraic_point;
-  if (d.certificate) c.dual = d.certificate->w;
-  c.tangency = d.tangency;
-  c.path = d.path == DecisionPath::fast ? "fast" : "algebraic";
-  return c;
-}
 
 // Separating directions (quadric/pair_separation.h) of every pair of factors of two different faces.
 class PairSeparations {
@@ -315,11 +304,11 @@ LinkResult decide_link(const PieceDecider& decider, const PairSeparations& separ
   if (keep)
     for (unsigned p = 0; p < 32; ++p) {
       if (decided[p]) {
-        l.pieces.push_back(certificate_of(*decided[p], sides_of<5>(p)));
+        l.pieces.push_back(piece_certificate(*decided[p], sides_of<5>(p)));
         continue;
       }
       const std::size_t end = *pruning_end(p);
-      PieceCertificate c = certificate_of(cells[end].decisions[sub_pattern(p, faces, combos[end])], sides_of<5>(p));
+      PieceCertificate c = piece_certificate(cells[end].decisions[sub_pattern(p, faces, combos[end])], sides_of<5>(p));
       c.dual = extend_dual(c.dual, combos[end], faces);
       l.pieces.push_back(std::move(c));
     }
@@ -327,6 +316,18 @@ LinkResult decide_link(const PieceDecider& decider, const PairSeparations& separ
 }
 
 }  // namespace
+
+PieceCertificate piece_certificate(const PieceDecision& d, std::string sides) {
+  PieceCertificate c;
+  c.sides = std::move(sides);
+  c.status = cell_status(d.status);
+  c.point = d.point;
+  c.algebraic_point = d.algebraic_point;
+  if (d.certificate) c.dual = d.certificate->w;
+  c.tangency = d.tangency;
+  c.path = d.path == DecisionPath::fast ? "fast" : "algebraic";
+  return c;
+}
 
 SwitchingGraph build_exact(const Polyhedron& polyhedron, const Rational& mu, std::vector<Combo> combos,
                            const ExactOptions& options) {
@@ -363,7 +364,7 @@ SwitchingGraph build_exact(const Polyhedron& polyhedron, const Rational& mu, std
     c.witness = r.witness;
     c.components = r.components;
     if (options.certificates && r.status != PieceStatus::interior)
-      for (unsigned p = 0; p < 16; ++p) c.pieces.push_back(certificate_of(r.decisions[p], sides_of<4>(p)));
+      for (unsigned p = 0; p < 16; ++p) c.pieces.push_back(piece_certificate(r.decisions[p], sides_of<4>(p)));
     counts.add(r.counts);
     disconnected += r.components > 1;
   }
@@ -387,21 +388,9 @@ SwitchingGraph build_exact(const Polyhedron& polyhedron, const Rational& mu, std
   auto accepted = [&](const CellResult& c) {
     return c.status == PieceStatus::interior || (options.include_touching && c.status == PieceStatus::touching);
   };
-  std::map<std::array<std::size_t, 3>, std::vector<std::size_t>> by_triple;
-  for (std::size_t i = 0; i < combos.size(); ++i) {
-    if (!accepted(cells[i])) continue;
-    for (std::size_t drop = 0; drop < 4; ++drop) {
-      std::array<std::size_t, 3> t;
-      for (std::size_t k = 0, j = 0; k < 4; ++k)
-        if (k != drop) t[j++] = combos[i][k];
-      by_triple[t].push_back(i);
-    }
-  }
-  std::vector<std::pair<std::size_t, std::size_t>> candidates;
-  for (const auto& [triple, members] : by_triple)
-    for (std::size_t x = 0; x < members.size(); ++x)
-      for (std::size_t y = x + 1; y < members.size(); ++y) candidates.emplace_back(members[x], members[y]);
-  std::sort(candidates.begin(), candidates.end());
+  std::vector<bool> keep(combos.size());
+  for (std::size_t i = 0; i < combos.size(); ++i) keep[i] = accepted(cells[i]);
+  const std::vector<std::pair<std::size_t, std::size_t>> candidates = three_face_pairs(combos, keep);
 
   std::vector<LinkResult> links(candidates.size());
   {

@@ -32,6 +32,9 @@ struct ExactOptions {
 // for every candidate (status, witness likewise for five faces); method "exact" with parameters mode,
 // include_touching, certificates, geometry; stats and timing (cells, links). The object is left to the
 // caller. Run in parallel (TBB); the graph does not depend on the thread count.
+// The record of one piece decision for the graph file: `sides` one '+'/'-' per face, in face order.
+PieceCertificate piece_certificate(const PieceDecision& decision, std::string sides);
+
 SwitchingGraph build_exact(const Polyhedron& polyhedron, const Rational& mu, std::vector<Combo> combos,
                            const ExactOptions& options);
 

@@ -150,21 +150,9 @@ SwitchingGraph build_faceted(const Polyhedron& polyhedron, const Rational& mu, s
 
   // Candidate links: pairs of non-empty cells sharing three faces, found through their shared triples.
   start = std::chrono::steady_clock::now();
-  std::map<std::array<std::size_t, 3>, std::vector<std::size_t>> by_triple;
-  for (std::size_t i = 0; i < combos.size(); ++i) {
-    if (cells[i].status == PieceStatus::empty) continue;
-    for (std::size_t drop = 0; drop < 4; ++drop) {
-      std::array<std::size_t, 3> t;
-      for (std::size_t k = 0, j = 0; k < 4; ++k)
-        if (k != drop) t[j++] = combos[i][k];
-      by_triple[t].push_back(i);
-    }
-  }
-  std::vector<std::pair<std::size_t, std::size_t>> candidates;
-  for (const auto& [triple, members] : by_triple)
-    for (std::size_t a = 0; a < members.size(); ++a)
-      for (std::size_t b = a + 1; b < members.size(); ++b) candidates.emplace_back(members[a], members[b]);
-  std::sort(candidates.begin(), candidates.end());
+  std::vector<bool> keep(combos.size());
+  for (std::size_t i = 0; i < combos.size(); ++i) keep[i] = cells[i].status != PieceStatus::empty;
+  const std::vector<std::pair<std::size_t, std::size_t>> candidates = three_face_pairs(combos, keep);
 
   std::vector<Decision> links(candidates.size());
   std::atomic<std::uint64_t> reused{0};

@@ -32,6 +32,26 @@ std::size_t common_faces(const Combo& a, const Combo& b) {
 
 bool shares_three_faces(const Combo& a, const Combo& b) { return common_faces(a, b) == 3; }
 
+std::vector<std::pair<std::size_t, std::size_t>> three_face_pairs(const std::vector<Combo>& combos,
+                                                                  const std::vector<bool>& keep) {
+  std::map<std::array<std::size_t, 3>, std::vector<std::size_t>> by_triple;
+  for (std::size_t i = 0; i < combos.size(); ++i) {
+    if (!keep[i]) continue;
+    for (std::size_t drop = 0; drop < 4; ++drop) {
+      std::array<std::size_t, 3> t;
+      for (std::size_t k = 0, j = 0; k < 4; ++k)
+        if (k != drop) t[j++] = combos[i][k];
+      by_triple[t].push_back(i);
+    }
+  }
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for (const auto& [triple, members] : by_triple)
+    for (std::size_t x = 0; x < members.size(); ++x)
+      for (std::size_t y = x + 1; y < members.size(); ++y) pairs.emplace_back(members[x], members[y]);
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
+}
+
 LinkKey make_link_key(const Combo& a, const Combo& b) { return a < b ? LinkKey{a, b} : LinkKey{b, a}; }
 
 std::array<std::size_t, 5> link_faces(const LinkKey& link) {

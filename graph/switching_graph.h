@@ -96,6 +96,10 @@ struct SwitchingGraph {
 
 // True iff the two combos have exactly three faces in common.
 bool shares_three_faces(const Combo& a, const Combo& b);
+// Every pair (i, j), i < j, of combos[i], combos[j] sharing three faces, both with keep[i], keep[j]; sorted.
+// Found through the shared triples: linear in the answer, not quadratic in the combos.
+std::vector<std::pair<std::size_t, std::size_t>> three_face_pairs(const std::vector<Combo>& combos,
+                                                                  const std::vector<bool>& keep);
 // The key of the link between a and b (in either order). Precondition: shares_three_faces(a, b).
 LinkKey make_link_key(const Combo& a, const Combo& b);
 // The five faces of a link, sorted.

@@ -3,6 +3,7 @@
 // check, on both paths; so do the pieces that list a face on both sides.
 #include "core/combos.h"
 #include "core/read_polyhedron.h"
+#include "graph/exact_builder.h"
 #include "graph/graph_check.h"
 #include "quadric/piece_decision.h"
 
@@ -15,23 +16,6 @@ namespace {
 
 Polyhedron object(const std::string& name) {
   return read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + name + ".off");
-}
-
-CellStatus status_of(PieceStatus s) {
-  return s == PieceStatus::interior ? CellStatus::interior
-                                    : s == PieceStatus::touching ? CellStatus::touching : CellStatus::empty;
-}
-
-PieceCertificate certificate_of(const PieceDecision& d, const std::vector<Factor>& factors) {
-  PieceCertificate c;
-  for (const Factor& f : factors) c.sides += f.side;
-  c.status = status_of(d.status);
-  c.point = d.point;
-  c.algebraic_point = d.algebraic_point;
-  if (d.certificate) c.dual = d.certificate->w;
-  c.tangency = d.tangency;
-  c.path = d.path == DecisionPath::fast ? "fast" : "algebraic";
-  return c;
 }
 
 struct Counts {
@@ -59,7 +43,9 @@ Counts check_all_pieces(const Polyhedron& p, const Rational& mu, DecisionMode mo
     for (const std::vector<Factor>& factors : pieces) {
       std::vector<PieceFace> piece;
       for (const Factor& f : factors) piece.push_back({f.face, f.side == '+' ? Side::above : Side::below});
-      const PieceCertificate c = certificate_of(decider.decide(piece), factors);
+      std::string sides;
+      for (const Factor& f : factors) sides += f.side;
+      const PieceCertificate c = piece_certificate(decider.decide(piece), sides);
       SCOPED_TRACE("combo [" + std::to_string(combo[0]) + "," + std::to_string(combo[1]) + "," +
                    std::to_string(combo[2]) + "," + std::to_string(combo[3]) + "] piece " + c.sides);
       EXPECT_EQ(checker.piece_failure(factors, c), std::nullopt);
