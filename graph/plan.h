@@ -58,5 +58,10 @@ struct Plan {
 // The faces under the in-use fingers, sorted (the grasp's combo). Precondition: those fingers touch.
 Combo grasp_faces(const HandState& state);
 std::size_t count_moves(const Plan& plan, MoveKind kind);
+// A finger other than `finger` touching `face` in `state` (the partner of a switching within a region).
+std::optional<std::size_t> other_finger_on(const HandState& state, std::size_t face, std::size_t finger);
+// Switchings within a region (paper §III-C): lifts after which another finger still touches the lifted
+// finger's face (its place came before); a switching between cells leaves its face untouched.
+std::size_t count_in_region_switchings(const Plan& plan);
 
 }  // namespace regrasp

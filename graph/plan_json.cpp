@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <ostream>
 
@@ -128,14 +129,16 @@ void write_plan(std::ostream& out, const Plan& plan) {
                   {"places", count_moves(plan, MoveKind::place)},
                   {"lifts", count_moves(plan, MoveKind::lift)},
                   {"slides", count_moves(plan, MoveKind::slide)},
-                  {"switchings", plan.cells.empty() ? 0 : plan.cells.size() - 1}};
+                  {"switchings", plan.cells.empty() ? 0 : plan.cells.size() - 1},
+                  {"in_region_switchings", count_in_region_switchings(plan)}};
   out << doc.dump(1) << '\n';
 }
 
 void write_plan_text(std::ostream& out, const Plan& plan) {
   out << "plan for " << plan.object.path << " (" << plan.object.faces << " faces), mu = " << to_string(plan.mu)
       << ", graph " << plan.graph_method << ": " << plan.moves.size() << " moves, "
-      << (plan.cells.empty() ? 0 : plan.cells.size() - 1) << " switchings\n";
+      << (plan.cells.empty() ? 0 : plan.cells.size() - 1) << " switchings between cells, "
+      << count_in_region_switchings(plan) << " switchings within a region\n";
   for (std::size_t k = 0; k < plan.states.size(); ++k) {
     const HandState& s = plan.states[k];
     out << "state " << k << "  x0 " << text(s.x0) << '\n';
@@ -151,6 +154,10 @@ void write_plan_text(std::ostream& out, const Plan& plan) {
       out << "move " << k << ": " << to_string(m.kind) << " finger " << m.finger + 1 << " on F" << m.face;
       if (m.kind == MoveKind::slide) out << " from " << text(*m.from) << " to " << text(*m.to) << " (x0 fixed at " << text(*m.x0) << ")";
       else if (m.kind == MoveKind::place) out << " at " << text(*m.to);
+      if (m.kind != MoveKind::slide)
+        if (const auto other = other_finger_on(plan.states[k + 1], m.face, m.finger))
+          out << (m.kind == MoveKind::place ? " beside finger " : ", finger ") << *other + 1
+              << (m.kind == MoveKind::place ? " (switching within its region)" : " stays on it");
       out << '\n';
     }
   }

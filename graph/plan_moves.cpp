@@ -77,6 +77,20 @@ std::size_t HandRecorder::finger_on(std::size_t face) const {
   throw std::logic_error("HandRecorder: no finger on face " + std::to_string(face));
 }
 
+std::uint64_t moves_per_reposition(AlignBy align_by) { return align_by == AlignBy::slide ? 1 : 2; }
+
+std::size_t HandRecorder::free_finger() const {
+  const HandState& s = current();
+  auto free = std::find_if(s.fingers.begin(), s.fingers.end(), [](const auto& f) { return !f.has_value(); });
+  if (free == s.fingers.end()) throw std::logic_error("HandRecorder: no free finger");
+  return static_cast<std::size_t>(free - s.fingers.begin());
+}
+
+void HandRecorder::reposition(std::size_t finger, const Vec3q& to, const Vec3q& x0) {
+  if (align_by_ == AlignBy::slide) slide(finger, to, x0);
+  else switch_in_region(finger, to, x0);
+}
+
 void HandRecorder::slide(std::size_t finger, const Vec3q& to, const Vec3q& x0) {
   HandState s = current();
   const FingerContact from = *s.fingers[finger];
@@ -86,21 +100,35 @@ void HandRecorder::slide(std::size_t finger, const Vec3q& to, const Vec3q& x0) {
   plan_.states.push_back(s);
 }
 
-void HandRecorder::switch_faces(std::size_t leave, std::size_t enter, const Vec3q& at, const Vec3q& q) {
+void HandRecorder::place(std::size_t finger, std::size_t face, const Vec3q& at, const Vec3q& x0) {
   HandState s = current();
-  auto free = std::find_if(s.fingers.begin(), s.fingers.end(), [](const auto& f) { return !f.has_value(); });
-  if (free == s.fingers.end()) throw std::logic_error("HandRecorder: no free finger");
-  const std::size_t placed = static_cast<std::size_t>(free - s.fingers.begin());
+  s.fingers[finger] = FingerContact{face, at};
+  s.x0 = x0;
+  plan_.moves.push_back({MoveKind::place, finger, face, std::nullopt, at, std::nullopt});
+  plan_.states.push_back(s);
+}
+
+// Frees `finger`; `successor` (touching since the place before) takes its place in the grasp.
+void HandRecorder::lift(std::size_t finger, std::size_t successor) {
+  HandState s = current();
+  const FingerContact from = *s.fingers[finger];
+  s.fingers[finger].reset();
+  std::replace(s.in_use.begin(), s.in_use.end(), finger, successor);
+  plan_.moves.push_back({MoveKind::lift, finger, from.face, from.point, std::nullopt, std::nullopt});
+  plan_.states.push_back(s);
+}
+
+void HandRecorder::switch_in_region(std::size_t finger, const Vec3q& to, const Vec3q& x0) {
+  const std::size_t placed = free_finger();
+  place(placed, current().fingers[finger]->face, to, x0);
+  lift(finger, placed);
+}
+
+void HandRecorder::switch_faces(std::size_t leave, std::size_t enter, const Vec3q& at, const Vec3q& q) {
+  const std::size_t placed = free_finger();
   const std::size_t lifted = finger_on(leave);
-  s.fingers[placed] = FingerContact{enter, at};
-  s.x0 = q;
-  plan_.moves.push_back({MoveKind::place, placed, enter, std::nullopt, at, std::nullopt});
-  plan_.states.push_back(s);
-  const Vec3q from = s.fingers[lifted]->point;
-  s.fingers[lifted].reset();
-  std::replace(s.in_use.begin(), s.in_use.end(), lifted, placed);
-  plan_.moves.push_back({MoveKind::lift, lifted, leave, from, std::nullopt, std::nullopt});
-  plan_.states.push_back(s);
+  place(placed, enter, at, q);
+  lift(lifted, placed);
 }
 
 }  // namespace regrasp

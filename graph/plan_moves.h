@@ -1,5 +1,6 @@
 // Finger moves of a plan (paper §III-B, §III-C): the slides that align a grasp while its concurrency point
-// moves from p to q inside one convex piece of a cell, and a recorder that turns moves into hand states.
+// moves from p to q inside one convex piece of a cell, and a recorder that turns moves into hand states
+// (each repositioning a slide, or a switching within the region when AlignBy asks for it).
 //
 // Alignment: the segment [p, q] is halved until every step (a, b) has, for each face, a known point of
 // R_i(a) ∩ R_i(b) (the nearest contact point of b if it lies in R_i(a), or that of a if it lies in R_i(b)).
@@ -13,6 +14,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -35,22 +37,39 @@ std::optional<std::vector<Slide>> alignment_slides(const GraspVolumes& volumes, 
 // c_i(x) for the four faces: the positions a grasp takes at a concurrency point x.
 std::array<Vec3q, 4> nearest_contacts(const GraspVolumes& volumes, const Vec3q& x);
 
+// How a grasp finger moves to another point of its independent contact region while x0 is held (paper
+// §III-C): by a slide, or by a switching within the region (the free finger placed at the new point, then
+// the finger lifted, which becomes the free finger). Both need the two points in R_F(x0); papers/plans.md §3a.
+enum class AlignBy { slide, switch_in_region };
+
+// The finger moves one repositioning costs: 1 (a slide) or 2 (a place and a lift).
+std::uint64_t moves_per_reposition(AlignBy align_by);
+
 // Builds the states and moves of a plan, one move at a time.
 class HandRecorder {
  public:
-  explicit HandRecorder(Plan& plan) : plan_(plan) {}
+  explicit HandRecorder(Plan& plan, AlignBy align_by = AlignBy::slide) : plan_(plan), align_by_(align_by) {}
   // The first state: the four contacts on fingers 1-4, finger 5 free.
   void start(const std::array<FingerContact, 4>& contacts, const Vec3q& x0);
   const HandState& current() const { return plan_.states.back(); }
   // The finger on `face` (precondition: there is one).
   std::size_t finger_on(std::size_t face) const;
 
+  // Moves `finger` on its face to `to` with x0 held (precondition: both points in the face's R(x0)), by the
+  // recorder's AlignBy: a slide, or a place of the free finger at `to` and a lift of `finger`.
+  void reposition(std::size_t finger, const Vec3q& to, const Vec3q& x0);
   void slide(std::size_t finger, const Vec3q& to, const Vec3q& x0);
+  void switch_in_region(std::size_t finger, const Vec3q& to, const Vec3q& x0);
   // Switching at q (paper §III-B): place the free finger on `enter` at `at`, then lift the finger on `leave`.
   void switch_faces(std::size_t leave, std::size_t enter, const Vec3q& at, const Vec3q& q);
 
  private:
+  std::size_t free_finger() const;
+  void place(std::size_t finger, std::size_t face, const Vec3q& at, const Vec3q& x0);
+  void lift(std::size_t finger, std::size_t successor);
+
   Plan& plan_;
+  AlignBy align_by_;
 };
 
 }  // namespace regrasp

@@ -67,6 +67,9 @@ std::string caption(const Plan& plan, std::size_t k) {
   if (k == 0) return "start grasp";
   const Move& m = plan.moves[k - 1];
   std::string text = std::string(to_string(m.kind)) + " finger " + std::to_string(m.finger + 1) + " on F" + std::to_string(m.face);
+  if (m.kind == MoveKind::slide) return text;
+  if (const auto other = other_finger_on(plan.states[k], m.face, m.finger))
+    text += " (in-region switching with finger " + std::to_string(*other + 1) + ")";
   return text;
 }
 
@@ -140,7 +143,9 @@ void write_state_svg(std::ostream& out, const Polyhedron& polyhedron, const Plan
   y = std::max(y, 100.0);
   for (std::size_t f = 0; f < hand_fingers; ++f) {
     out << "<text x=\"" << px << "\" y=\"" << y << "\" font-size=\"12\" fill=\"" << finger_colour[f] << "\">" << f + 1
-        << ": " << (s.fingers[f] ? "F" + std::to_string(s.fingers[f]->face) : std::string("free")) << "</text>\n";
+        << ": " << (s.fingers[f] ? "F" + std::to_string(s.fingers[f]->face) : std::string("free"))
+        << (s.fingers[f] && std::find(s.in_use.begin(), s.in_use.end(), f) == s.in_use.end() ? ", not in grasp" : "")
+        << "</text>\n";
     y += 18;
   }
   out << "<text x=\"" << px << "\" y=\"" << y + 20 << "\" font-size=\"11\" fill=\"#555\">hollow: contact on a</text>\n"

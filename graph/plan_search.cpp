@@ -242,7 +242,7 @@ void PlanRoadmap::append_alignment(HandRecorder& recorder, std::size_t cell, con
   for (std::size_t i = 0; i < 4; ++i) positions[i] = recorder.current().fingers[recorder.finger_on(cells_[cell][i])]->point;
   auto slides = alignment_slides(v, positions, p, q);
   if (!slides) throw std::logic_error("plan: an alignment the search accepted failed");
-  for (const Slide& s : *slides) recorder.slide(recorder.finger_on(cells_[cell][s.slot]), s.to, s.x0);
+  for (const Slide& s : *slides) recorder.reposition(recorder.finger_on(cells_[cell][s.slot]), s.to, s.x0);
 }
 
 Plan PlanRoadmap::plan(const GraspSpec& start_spec, const GraspSpec& goal_spec, const PlanOptions& options) {
@@ -254,14 +254,14 @@ Plan PlanRoadmap::plan(const GraspSpec& start_spec, const GraspSpec& goal_spec, 
   plan.object = object_;
   plan.mu = mu_;
   plan.graph_method = method_;
-  HandRecorder recorder(plan);
+  HandRecorder recorder(plan, options.align_by);
   recorder.start(start.contacts, start.x0);
   plan.cells.push_back(cells_[start.cell]);
   // Fingers to their nearest contact points of x0 (the roadmap's convention at every node).
   const std::array<Vec3q, 4> c0 = nearest_contacts(volumes(start.cell), start.x0);
   for (std::size_t i = 0; i < 4; ++i) {
     const std::size_t finger = recorder.finger_on(cells_[start.cell][i]);
-    if (!(recorder.current().fingers[finger]->point == c0[i])) recorder.slide(finger, c0[i], start.x0);
+    if (!(recorder.current().fingers[finger]->point == c0[i])) recorder.reposition(finger, c0[i], start.x0);
   }
   if (goal_spec.combo && goal.cell == start.cell) return plan;
 
@@ -286,7 +286,8 @@ Plan PlanRoadmap::plan(const GraspSpec& start_spec, const GraspSpec& goal_spec, 
       [this, &options](const Roadmap::edge_descriptor& e) -> std::uint64_t {
         const Arc& arc = roadmap_[e];
         if (arc.switching) return 2 + (options.fewest_switchings ? kSwitchingWeight : 0);
-        return alignment_cost(arc.id);
+        const std::uint64_t repositionings = alignment_cost(arc.id);
+        return repositionings == kInfinite ? kInfinite : repositionings * moves_per_reposition(options.align_by);
       });
   auto is_target = [&](std::size_t v) {
     return goal_spec.combo ? nodes_[v].cell == goal.cell : v == *goal.hub;
@@ -337,7 +338,7 @@ Plan PlanRoadmap::plan(const GraspSpec& start_spec, const GraspSpec& goal_spec, 
     append_alignment(recorder, goal.cell, nodes_[path.back()].point, goal.x0);
     for (const FingerContact& c : goal.contacts) {
       const std::size_t finger = recorder.finger_on(c.face);
-      if (!(recorder.current().fingers[finger]->point == c.point)) recorder.slide(finger, c.point, goal.x0);
+      if (!(recorder.current().fingers[finger]->point == c.point)) recorder.reposition(finger, c.point, goal.x0);
     }
   }
   return plan;

@@ -39,6 +39,7 @@ GraspSpec parse_grasp_spec(const std::string& text, const std::string& what);
 
 struct PlanOptions {
   bool fewest_switchings = false;
+  AlignBy align_by = AlignBy::slide;  // how aligning fingers move; the search counts its moves (plans.md §3a)
 };
 
 // Why no plan: the start or goal is not a valid grasp, or the goal is not reachable. Carries the connected

@@ -71,5 +71,45 @@ TEST_F(PlanCommand, CorruptedPlanIsRejected) {
   EXPECT_NE(v.err.find("state 0: finger 5 on F0: contact not on its face"), std::string::npos) << v.err;
 }
 
+// --align-by switch: aligning fingers move by switchings within their regions (a place beside the finger,
+// then its lift), never by a slide; the file counts them apart from the switchings between cells.
+TEST_F(PlanCommand, AlignBySwitchingWithinRegions) {
+  const CommandResult r = run_regrasp(plan_args("0,7,16,22", "0,11,16,21") + " --align-by switch --text -o '" +
+                                      path("plan.json") + "' --pictures '" + path("pictures") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("(switching within its region)"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find(": slide finger"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find(", 0 slides)"), std::string::npos) << r.err;
+  const std::string file = read_text_file(path("plan.json"));
+  EXPECT_NE(file.find("\"slides\": 0"), std::string::npos);
+  EXPECT_NE(file.find("\"in_region_switchings\": "), std::string::npos);
+  EXPECT_EQ(file.find("\"in_region_switchings\": 0"), std::string::npos) << "no switching within a region";
+  std::size_t captioned = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(path("pictures")))
+    captioned += entry.path().extension() == ".svg" &&
+                 read_text_file(entry.path()).find("(in-region switching with finger") != std::string::npos;
+  EXPECT_GT(captioned, 0u) << "no picture captions a switching within a region";
+  const CommandResult v = run_regrasp("verify-plan '" + object_ + "' '" + path("plan.json") + "' --quiet");
+  EXPECT_EQ(v.exit_code, 0) << v.out << v.err;
+  EXPECT_NE(v.out.find("plan verified"), std::string::npos) << v.out;
+  // The default plan of the same query slides instead, and says it has no switching within a region.
+  const CommandResult d = run_regrasp(plan_args("0,7,16,22", "0,11,16,21") + " -o -");
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  EXPECT_NE(d.out.find("\"in_region_switchings\": 0"), std::string::npos);
+  EXPECT_EQ(d.out.find("\"slides\": 0"), std::string::npos);
+}
+
+TEST_F(PlanCommand, AlignByErrors) {
+  const CommandResult r = run_regrasp(plan_args("0,7,16,22", "0,11,16,21") + " --align-by roll");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--align-by"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("roll"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  // The option changes the moves, not the checks: an invalid start is still named.
+  const CommandResult bad = run_regrasp(plan_args("0,1,2,3", "0,11,16,21") + " --align-by switch");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("not theta-spanning"), std::string::npos) << bad.err;
+}
+
 }  // namespace
 }  // namespace regrasp::testing

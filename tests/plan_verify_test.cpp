@@ -183,5 +183,98 @@ TEST_F(CorruptedPlan, AnotherObjectIsRejected) {
   EXPECT_FALSE(verify_plan(other, plan_, VerifyOptions{8, false}).ok());
 }
 
+// ---- switchings within a region (PlanOptions::align_by): a place onto a face the grasp already holds, then
+// the lift that hands the face to the placed finger. The plan is cut after the first such pair (moves k, k+1).
+
+class InRegionPlan : public CorruptedPlan {
+ protected:
+  void SetUp() override {
+    object_ = testing::planned_object(source_path("data/objects/paper-b-24.off"), Rational(1, 5), 20000);
+    PlanRoadmap roadmap(object_.polyhedron, object_.graph);
+    GraspSpec start, goal;
+    start.combo = Combo{0, 7, 16, 22};
+    goal.combo = Combo{0, 11, 16, 21};
+    plan_ = roadmap.plan(start, goal, PlanOptions{false, AlignBy::switch_in_region});
+    for (k_ = 0; k_ + 1 < plan_.moves.size(); ++k_)
+      if (plan_.moves[k_].kind == MoveKind::place && plan_.moves[k_ + 1].face == plan_.moves[k_].face) break;
+    ASSERT_LT(k_ + 1, plan_.moves.size()) << "no switching within a region";
+    plan_.states.resize(k_ + 3);
+    plan_.moves.resize(k_ + 2);
+    placed_ = plan_.moves[k_].finger;
+    lifted_ = plan_.moves[k_ + 1].finger;
+    face_ = plan_.moves[k_].face;
+  }
+  // Puts the placed finger at `p` wherever the cut plan has it.
+  void move_placed_point(const Vec3q& p) {
+    plan_.moves[k_].to = p;
+    plan_.states[k_ + 1].fingers[placed_]->point = p;
+    plan_.states[k_ + 2].fingers[placed_]->point = p;
+  }
+  std::string state(std::size_t k) const { return "state " + std::to_string(k) + ": "; }
+  std::string finger(std::size_t f) const { return "finger " + std::to_string(f + 1); }
+  std::size_t k_ = 0, placed_ = 0, lifted_ = 0, face_ = 0;
+};
+
+TEST_F(InRegionPlan, IsAccepted) {
+  ASSERT_EQ(plan_.states[k_ + 1].fingers[lifted_]->face, face_);  // two fingers on the face between the moves
+  const PlanVerdict v = verify_plan(object_.polyhedron, plan_);
+  ASSERT_TRUE(v.ok()) << v.errors.front();
+  for (const StateVerdict& s : v.states) EXPECT_TRUE(s.proposition1);
+}
+
+TEST_F(InRegionPlan, PlacedOutsideTheRegion) {
+  // A corner of the face outside R(x0) by the SPEC test: the placed finger is not in the grasp until the
+  // lift, so the state after the lift is the one rejected.
+  const Vec3q& x0 = plan_.states[k_ + 1].x0;
+  const Vec3q& n = object_.polyhedron.faces[face_].normal;
+  std::optional<Vec3q> outside;
+  for (std::size_t v : object_.polyhedron.faces[face_].vertices) {
+    const Vec3q d = x0 - object_.polyhedron.vertices[v];
+    if (squared_length(d) * squared_length(n) > (1 + plan_.mu * plan_.mu) * dot(d, n) * dot(d, n))
+      outside = object_.polyhedron.vertices[v];
+  }
+  ASSERT_TRUE(outside) << "every corner of the face is in R(x0)";
+  move_placed_point(*outside);
+  const PlanVerdict v = verify_plan(object_.polyhedron, plan_);
+  EXPECT_TRUE(has_error(v, state(k_ + 2) + finger(placed_) + " on F" + std::to_string(face_) +
+                               ": contact outside its independent contact region R(x0)"))
+      << (v.ok() ? "accepted" : v.errors.front());
+  EXPECT_FALSE(has_error(v, state(k_ + 1)));
+}
+
+TEST_F(InRegionPlan, PlacedOffTheFace) {
+  move_placed_point(*plan_.moves[k_].to + Rational(1, 1000) * object_.polyhedron.faces[face_].normal);
+  EXPECT_TRUE(has_error(verify_plan(object_.polyhedron, plan_),
+                        state(k_ + 1) + finger(placed_) + " on F" + std::to_string(face_) + ": contact not on its face"));
+}
+
+TEST_F(InRegionPlan, LiftedFingerLeftInTheGrasp) {
+  plan_.states[k_ + 2].in_use = plan_.states[k_ + 1].in_use;
+  EXPECT_TRUE(has_error(verify_plan(object_.polyhedron, plan_), state(k_ + 2) + finger(lifted_) + " is in the grasp but free"));
+}
+
+TEST_F(InRegionPlan, AnotherGraspFingerLifted) {
+  // The placed finger joins the grasp but a finger on another face is lifted: two grasp fingers on the face.
+  HandState s = plan_.states[k_ + 1];
+  const std::size_t other = s.in_use[0] == lifted_ ? s.in_use[1] : s.in_use[0];
+  const FingerContact gone = *s.fingers[other];
+  s.fingers[other].reset();
+  std::replace(s.in_use.begin(), s.in_use.end(), other, placed_);
+  plan_.states[k_ + 2] = s;
+  plan_.moves[k_ + 1] = Move{MoveKind::lift, other, gone.face, gone.point, std::nullopt, std::nullopt};
+  const PlanVerdict v = verify_plan(object_.polyhedron, plan_);
+  EXPECT_TRUE(has_error(v, state(k_ + 2) + "two fingers of the grasp on F" + std::to_string(face_)))
+      << (v.ok() ? "accepted" : v.errors.front());
+}
+
+TEST_F(InRegionPlan, PlaceAndLiftAsOneMove) {
+  plan_.states.erase(plan_.states.begin() + static_cast<std::ptrdiff_t>(k_) + 1);
+  plan_.moves.erase(plan_.moves.begin() + static_cast<std::ptrdiff_t>(k_) + 1);
+  const std::string pair =
+      std::to_string(std::min(placed_, lifted_) + 1) + " and " + std::to_string(std::max(placed_, lifted_) + 1);
+  EXPECT_TRUE(has_error(verify_plan(object_.polyhedron, plan_),
+                        "move " + std::to_string(k_) + " (place " + finger(placed_) + "): changes fingers " + pair));
+}
+
 }  // namespace
 }  // namespace regrasp
