@@ -253,12 +253,19 @@ SwitchingGraph build_by_sampling(const Polyhedron& polyhedron, const Rational& m
   }
   g.timing["sampling"] = seconds_since(start);
 
+  // A sample proves a cell or link interior; what no sample hit stays unclassified.
   for (std::uint32_t c = 0; c < combos.size(); ++c)
-    if (cell_witness[c] != none) g.cells[combos[c]] = Cell{CellStatus::interior, exact(points[cell_witness[c]]), {}};
+    if (cell_witness[c] != none) {
+      Cell& cell = g.cells[combos[c]];
+      cell.status = CellStatus::interior;
+      cell.witness = exact(points[cell_witness[c]]);
+    }
   for (std::size_t id = 0; id < link_index.size(); ++id)
-    if (link_witness[id] != none)
-      g.links[LinkKey{combos[link_index.owner(id)], combos[link_index.partner(id)]}] =
-          Link{CellStatus::interior, exact(points[link_witness[id]])};
+    if (link_witness[id] != none) {
+      Link& link = g.links[LinkKey{combos[link_index.owner(id)], combos[link_index.partner(id)]}];
+      link.status = CellStatus::interior;
+      link.witness = exact(points[link_witness[id]]);
+    }
 
   g.combos = std::move(combos);
   g.method.name = "sampling";

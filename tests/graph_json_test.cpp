@@ -14,6 +14,21 @@ using nlohmann::json;
 
 namespace {
 
+Cell make_cell(CellStatus status, std::optional<Vec3q> witness, std::optional<std::size_t> components) {
+  Cell c;
+  c.status = status;
+  c.witness = std::move(witness);
+  c.components = components;
+  return c;
+}
+
+Link make_link(CellStatus status, std::optional<Vec3q> witness) {
+  Link l;
+  l.status = status;
+  l.witness = std::move(witness);
+  return l;
+}
+
 SwitchingGraph example_graph() {
   SwitchingGraph g;
   g.object = {"data/objects/thing.off", 9, "sha256:0123abcd"};
@@ -24,12 +39,12 @@ SwitchingGraph example_graph() {
                          {"region", std::string("paper")},
                          {"region_min", std::vector<std::string>{"-3/2", "0", "7"}}};
   g.combos = {{0, 1, 2, 3}, {0, 1, 2, 4}, {0, 1, 3, 8}, {5, 6, 7, 8}};
-  g.cells[{0, 1, 2, 3}] = Cell{CellStatus::interior, Vec3q{Rational(1, 3), Rational(-2), Rational(5, 7)}, 1};
-  g.cells[{0, 1, 2, 4}] = Cell{CellStatus::interior, Vec3q{Rational(-1, 1024), 0, Rational(3, 2)}, std::nullopt};
-  g.cells[{5, 6, 7, 8}] = Cell{CellStatus::touching, Vec3q{1, 1, 1}, 2};
-  g.cells[{0, 1, 3, 8}] = Cell{CellStatus::empty, std::nullopt, 0};
-  g.links[make_link_key({0, 1, 2, 4}, {0, 1, 2, 3})] = Link{CellStatus::interior, Vec3q{Rational(1, 4), 0, 0}};
-  g.links[make_link_key({0, 1, 2, 3}, {0, 1, 3, 8})] = Link{CellStatus::empty, std::nullopt};
+  g.cells[{0, 1, 2, 3}] = make_cell(CellStatus::interior, Vec3q{Rational(1, 3), Rational(-2), Rational(5, 7)}, 1);
+  g.cells[{0, 1, 2, 4}] = make_cell(CellStatus::interior, Vec3q{Rational(-1, 1024), 0, Rational(3, 2)}, std::nullopt);
+  g.cells[{5, 6, 7, 8}] = make_cell(CellStatus::touching, Vec3q{1, 1, 1}, 2);
+  g.cells[{0, 1, 3, 8}] = make_cell(CellStatus::empty, std::nullopt, 0);
+  g.links[make_link_key({0, 1, 2, 4}, {0, 1, 2, 3})] = make_link(CellStatus::interior, Vec3q{Rational(1, 4), 0, 0});
+  g.links[make_link_key({0, 1, 2, 3}, {0, 1, 3, 8})] = make_link(CellStatus::empty, std::nullopt);
   g.stats["samples"] = 20000;
   update_counts(g);
   g.timing = {{"sampling", 0.0123456789}, {"total", 1.5}};

@@ -93,11 +93,13 @@ SwitchingGraph brute_force(const Case& c, std::uint64_t samples, std::uint64_t s
     std::vector<Combo> found;
     for (const Combo& combo : c.combos)
       if (in[combo[0]] && in[combo[1]] && in[combo[2]] && in[combo[3]]) found.push_back(combo);
-    for (const Combo& combo : found) g.cells.emplace(combo, Cell{CellStatus::interior, x, std::nullopt});
+    // The first sample in a cell or link is its witness (the status defaults to interior).
+    for (const Combo& combo : found)
+      if (auto [it, fresh] = g.cells.try_emplace(combo); fresh) it->second.witness = x;
     for (std::size_t a = 0; a < found.size(); ++a)
       for (std::size_t b = a + 1; b < found.size(); ++b)
         if (shares_three_faces(found[a], found[b]))
-          g.links.emplace(make_link_key(found[a], found[b]), Link{CellStatus::interior, x});
+          if (auto [it, fresh] = g.links.try_emplace(make_link_key(found[a], found[b])); fresh) it->second.witness = x;
   }
   return g;
 }

@@ -15,11 +15,13 @@ SwitchingGraph small_graph() {
   g.object = {"cube.off", 8, "abc"};
   g.mu = Rational(1, 5);
   g.combos = {{0, 1, 2, 3}, {0, 1, 2, 4}, {0, 1, 2, 5}, {1, 2, 3, 4}, {4, 5, 6, 7}};
-  for (const Combo& c : g.combos) g.cells[c] = Cell{CellStatus::interior, Vec3q{0, 0, 0}, std::nullopt};
+  for (const Combo& c : g.combos) g.cells[c].witness = Vec3q{0, 0, 0};  // default status: interior
   g.cells[{0, 1, 2, 5}].status = CellStatus::touching;
-  g.links[make_link_key({0, 1, 2, 3}, {0, 1, 2, 4})] = Link{CellStatus::interior, Vec3q{1, 2, 3}};
-  g.links[make_link_key({0, 1, 2, 4}, {0, 1, 2, 5})] = Link{CellStatus::touching, Vec3q{0, 0, 0}};
-  g.links[make_link_key({0, 1, 2, 4}, {1, 2, 3, 4})] = Link{CellStatus::interior, std::nullopt};
+  g.links[make_link_key({0, 1, 2, 3}, {0, 1, 2, 4})].witness = Vec3q{1, 2, 3};
+  Link& touching = g.links[make_link_key({0, 1, 2, 4}, {0, 1, 2, 5})];
+  touching.status = CellStatus::touching;
+  touching.witness = Vec3q{0, 0, 0};
+  g.links[make_link_key({0, 1, 2, 4}, {1, 2, 3, 4})];  // interior without a witness
   return g;
 }
 
