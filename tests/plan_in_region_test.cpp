@@ -1,7 +1,8 @@
 // Plans aligned by switchings within a region (PlanOptions::align_by, papers/plans.md §3a) on bundled
-// objects: the independent verifier accepts them; they have no slide at all; every place is followed by its
-// lift, and a pair on one face keeps the grasp's faces and x0; and the search counts two moves per
-// repositioning: against the slide plan of the same query, each objective's optimum bounds the other's.
+// objects, combo and contact starts and goals: the independent verifier accepts them; they have no slide at
+// all; every place is followed by its lift, and a pair on one face keeps the grasp's faces and holds x0; and
+// the search counts two moves per repositioning: against the slide plan of the same query, each
+// objective's optimum bounds the other's.
 #include "graph/plan_search.h"
 #include "graph/plan_verifier.h"
 #include "tests/plan_support.h"
@@ -68,13 +69,16 @@ TEST_P(InRegionPlans, VerifiedWithoutSlidesAndCountedAsTwoMoves) {
     start.combo = cells[rng() % cells.size()];
     goal.combo = cells[rng() % cells.size()];
     if (start.combo == goal.combo || roadmap.component(*start.combo) != roadmap.component(*goal.combo)) continue;
-    // Every other start is four contacts near the cell witness: its first repositionings come before the search.
-    if (attempt % 2 == 1) {
-      const Combo cell = *start.combo;
+    // Every other start and every third goal are four contacts near the cell witness: repositionings at the
+    // ends, outside the search.
+    auto as_contacts = [&](GraspSpec& spec) {
+      const Combo cell = *spec.combo;
       const Vec3q x = testing::nearby_point(object.polyhedron, mu, cell, *find_cell(object.graph, cell)->witness, rng);
-      start.combo.reset();
-      start.contacts = testing::contacts_at(object.polyhedron, mu, cell, x);
-    }
+      spec.combo.reset();
+      spec.contacts = testing::contacts_at(object.polyhedron, mu, cell, x);
+    };
+    if (attempt % 2 == 1) as_contacts(start);
+    if (attempt % 3 == 0) as_contacts(goal);
     SCOPED_TRACE("attempt " + std::to_string(attempt));
     Plan slid, switched;
     try {
@@ -88,6 +92,11 @@ TEST_P(InRegionPlans, VerifiedWithoutSlidesAndCountedAsTwoMoves) {
     ASSERT_TRUE(verdict.ok()) << verdict.errors.front();
     EXPECT_EQ(count_moves(switched, MoveKind::slide), 0u);
     expect_gait(switched);
+    const HandState& last = switched.states.back();
+    if (goal.contacts)
+      for (const FingerContact& g : *goal.contacts)
+        EXPECT_TRUE(std::any_of(last.in_use.begin(), last.in_use.end(), [&](std::size_t f) { return *last.fingers[f] == g; }))
+            << "goal contact on F" << g.face << " not reached";
     const std::size_t r = count_in_region_switchings(switched);
     EXPECT_EQ(count_moves(switched, MoveKind::lift), r + switched.cells.size() - 1);
     // Path P: S(P) repositionings, W(P) switchings between cells, F fixed repositionings at the ends. Slide
