@@ -8,6 +8,8 @@
 #include "quadric/certificate_search.h"
 #include "quadric/faceted_pyramid.h"
 #include "quadric/faceted_volume.h"
+#include "quadric/halfspace_filter.h"
+#include "quadric/lp_frame.h"
 
 #include <algorithm>
 #include <cmath>
@@ -249,8 +251,9 @@ struct AlgebraicPieceDecider::Impl {
   Rational mu;
   std::vector<std::array<PieceBoundary, kSides>> boundaries;  // per face, [above, below]
   std::vector<FacetedUnionVolumes> outer;                     // 8, 16, 32, 64 facets
+  LpFrame frame;                                              // for the pruning LPs' double filter
 
-  Impl(const Polyhedron& p, const Rational& m) : polyhedron(p), mu(m) {
+  Impl(const Polyhedron& p, const Rational& m) : polyhedron(p), mu(m), frame(lp_frame(p)) {
     for (std::size_t f = 0; f < p.faces.size(); ++f)
       boundaries.push_back({piece_boundary(p, f, m, Side::above), piece_boundary(p, f, m, Side::below)});
     for (std::size_t facets : {8, 16, 32, 64}) outer.emplace_back(p, m, facets, PyramidKind::outer);
@@ -274,6 +277,7 @@ struct PieceWork {
   std::vector<HalfSpace> outer_rows;          // the outer faceted piece at 8 facets
   std::vector<Surface> surfaces;              // surviving surfaces, deduplicated
   std::vector<Candidate> in_piece;            // candidates found in S
+  std::map<std::pair<std::size_t, std::size_t>, bool> pair_meets;  // may_meet_pair's answers
 
   PieceWork(const AlgebraicPieceDecider::Impl& i, const std::vector<PieceFace>& piece) : impl(i) {
     for (const PieceFace& f : piece) {
@@ -289,19 +293,30 @@ struct PieceWork {
     }
   }
 
-  // Outer S ∩ the regions is non-empty (exact LP): a false answer proves that true S misses them.
+  // Outer S ∩ the regions is non-empty: a false answer proves that true S misses them. The double
+  // filter answers most calls (its "likely non-empty" only keeps a system to solve); an exact Farkas
+  // combination or the exact LP proves every false.
   bool may_meet(std::initializer_list<const Region*> regions) const {
     FacetedVolume v;
     v.halfspaces = outer_rows;
     for (const Region* r : regions) v.halfspaces.insert(v.halfspaces.end(), r->begin(), r->end());
+    switch (filter_halfspaces(impl.frame, v.halfspaces)) {
+      case HalfSpaceFilter::nonempty_likely: return true;
+      case HalfSpaceFilter::empty: return false;
+      case HalfSpaceFilter::unknown: break;
+    }
     return solve_piece({&v}).status != PieceStatus::empty;
   }
 
-  bool may_meet_pair(const Surface& a, const Surface& b) const {
-    for (const Region& ra : a.regions)
-      for (const Region& rb : b.regions)
-        if (may_meet({&ra, &rb})) return true;
-    return false;
+  // Surfaces a, b (indices) have patches that may meet in S; asked by C3 and C4, so remembered.
+  bool may_meet_pair(std::size_t a, std::size_t b) {
+    const auto key = std::make_pair(a, b);
+    if (const auto it = pair_meets.find(key); it != pair_meets.end()) return it->second;
+    bool meets = false;
+    for (const Region& ra : surfaces[a].regions)
+      for (const Region& rb : surfaces[b].regions) meets = meets || may_meet({&ra, &rb});
+    pair_meets.emplace(key, meets);
+    return meets;
   }
   bool may_meet_triple(const Surface& a, const Surface& b, const Surface& c) const {
     for (const Region& ra : a.regions)
@@ -471,7 +486,7 @@ struct PieceWork {
     for (std::size_t a = 0; a < surfaces.size(); ++a)
       for (std::size_t b = a + 1; b < surfaces.size(); ++b) {
         if (surfaces[a].face == surfaces[b].face || structural_pair(surfaces[a], surfaces[b])) continue;
-        if (!may_meet_pair(surfaces[a], surfaces[b])) continue;
+        if (!may_meet_pair(a, b)) continue;
         for (std::size_t c = b + 1; c < surfaces.size(); ++c) {
           const Surface &sa = surfaces[a], &sb = surfaces[b], &sc = surfaces[c];
           if (sc.face == sa.face || sc.face == sb.face) continue;
@@ -520,7 +535,13 @@ struct PieceWork {
       if (b->face == face) any = b;
     const BoundaryCurve& ray = any->curves[curve];
     try {
-      for (AlgebraicPoint& a : intersect(ray.surfaces[0], ray.surfaces[1], q)) {
+      // The ray's line and its mirror in the axis: v + t(mu m ± |e| N), m = N × e for the edge it bounds.
+      const std::size_t n = any->vertices.size();
+      const Vec3q e = any->vertices[(ray.strip + 1) % n] - any->vertices[ray.strip];
+      auto points = intersect_line_pair(q, any->vertices[ray.index], impl.mu * cross(any->normal, e), any->normal,
+                                        dot(e, e));
+      if (!points) points = intersect(ray.surfaces[0], ray.surfaces[1], q);
+      for (AlgebraicPoint& a : *points) {
         const Candidate x = algebraic_candidate(std::move(a));
         auto sign_of = [&](const Quadric& l) { return x.sign(l); };
         if (std::any_of(bounds.begin(), bounds.end(),
@@ -538,7 +559,7 @@ struct PieceWork {
     for (std::size_t a = 0; a < surfaces.size(); ++a)
       for (std::size_t b = a + 1; b < surfaces.size(); ++b) {
         const Surface &sa = surfaces[a], &sb = surfaces[b];
-        if (sa.face == sb.face || structural_pair(sa, sb) || !may_meet_pair(sa, sb)) continue;
+        if (sa.face == sb.face || structural_pair(sa, sb) || !may_meet_pair(a, b)) continue;
         if (share_component(sa.q, sb.q)) continue;  // §4: a common plane adds no critical point
         if (const auto v = common_apex(sa, sb)) {
           // lines through v: no critical point of c unless c is orthogonal to one (G5)
@@ -563,7 +584,7 @@ struct PieceWork {
     for (std::size_t a = 0; a < surfaces.size(); ++a)
       for (std::size_t b = a + 1; b < surfaces.size(); ++b) {
         const Surface &sa = surfaces[a], &sb = surfaces[b];
-        if (sa.face == sb.face || structural_pair(sa, sb) || !may_meet_pair(sa, sb)) continue;
+        if (sa.face == sb.face || structural_pair(sa, sb) || !may_meet_pair(a, b)) continue;
         if (level_plane(sa.q) || level_plane(sb.q) || share_component(sa.q, sb.q)) continue;
         if (common_apex(sa, sb)) continue;  // lines through the apex: their ends are C0–C3 points
         try {

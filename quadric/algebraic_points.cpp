@@ -489,6 +489,88 @@ std::vector<AlgebraicPoint> intersect(const Quadric& q, const Vec3q& p, const Ve
   return out;
 }
 
+namespace {
+
+// Rational univariate polynomials, lowest degree first, for the closed forms below.
+using RationalPoly = std::vector<Rational>;
+
+RationalPoly multiply(const RationalPoly& a, const RationalPoly& b) {
+  RationalPoly c(a.size() + b.size() - 1);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 0; j < b.size(); ++j) c[i + j] += a[i] * b[j];
+  return c;
+}
+
+RationalPoly add(RationalPoly a, const RationalPoly& b, const Rational& s = 1) {
+  if (a.size() < b.size()) a.resize(b.size());
+  for (std::size_t i = 0; i < b.size(); ++i) a[i] += s * b[i];
+  return a;
+}
+
+bool is_zero(const RationalPoly& a) {
+  return std::all_of(a.begin(), a.end(), [](const Rational& c) { return sgn(c) == 0; });
+}
+
+// The polynomials scaled by one positive integer L (ratios and signs kept), as integer polynomials.
+std::vector<Poly1> integer_polys(const std::vector<RationalPoly>& polys) {
+  std::vector<Rational> all;
+  for (const RationalPoly& p : polys) all.insert(all.end(), p.begin(), p.end());
+  const Integer L = common_denominator(all);
+  std::vector<Poly1> out;
+  for (const RationalPoly& p : polys) {
+    std::vector<Z> c;
+    for (const Rational& a : p) c.push_back(to_gmpz(Rational(a * L).get_num()));
+    out.push_back(Poly1(c.begin(), c.end()));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::optional<std::vector<AlgebraicPoint>> intersect_line_pair(const Quadric& q, const Vec3q& p, const Vec3q& u,
+                                                               const Vec3q& d, const Rational& r) {
+  // q(p + t(u + w d)) with w² = r is A(t) + w B(t): A = q(p) + t g·u + t²(uᵀAu + r dᵀAd),
+  // B = t g·d + 2t² uᵀAd, g = ∇q(p). A point has A + wB = 0, so P = A² − r B² = 0 and, where B(t) ≠ 0,
+  // w = −A/B: one point per real root t, x = p + t u − t (A/B) d.
+  auto form = [&](const Vec3q& a, const Vec3q& b) {
+    const Rational as[3] = {a.x, a.y, a.z}, bs[3] = {b.x, b.y, b.z};
+    Rational v = 0;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) v += as[i] * q.A[i][j] * bs[j];
+    return v;
+  };
+  const Vec3q g = q.gradient(p);
+  RationalPoly A = {q(p), dot(g, u), form(u, u) + r * form(d, d)}, B = {Rational(0), dot(g, d), 2 * form(u, d)};
+  std::vector<AlgebraicPoint> out;
+  if (sgn(A[0]) == 0) {
+    // p is on q (B(0) = 0 always): a rational point of its own; t divides A and B.
+    const std::vector<Poly1> n = integer_polys({{p.x}, {p.y}, {p.z}, {Rational(1)}});
+    const auto modulus = std::make_shared<const Modulus>(Poly1(Z(0), Z(1)));
+    out.push_back(make_point(real_roots(modulus->polynomial()).front(), modulus, {n[0], n[1], n[2]}, n[3]));
+  }
+  if (is_zero(A) && is_zero(B)) throw PositiveDimensional("intersect_line_pair: the lines lie on the surface");
+  while (sgn(A[0]) == 0 && sgn(B[0]) == 0) {  // the root t = 0 (p) is listed already; w = −A/B is unchanged
+    A.erase(A.begin());
+    B.erase(B.begin());
+  }
+  const RationalPoly P = add(multiply(A, A), multiply(B, B), -r);
+  if (is_zero(P)) throw PositiveDimensional("intersect_line_pair: a line lies on the surface");
+  // x_i = (p_i B + t u_i B − t d_i A) / B.
+  const RationalPoly t = {Rational(0), Rational(1)}, tB = multiply(t, B), tA = multiply(t, A);
+  std::vector<RationalPoly> family = {P, B};
+  const Rational ps[3] = {p.x, p.y, p.z}, us[3] = {u.x, u.y, u.z}, ds[3] = {d.x, d.y, d.z};
+  for (int i = 0; i < 3; ++i) family.push_back(add(add(multiply({ps[i]}, B), multiply({us[i]}, tB)), tA, -ds[i]));
+  const std::vector<Poly1> z = integer_polys(family);
+  if (z[0].degree() == 0) return out;  // P a non-zero constant: no other point
+  using PT1 = CGAL::Polynomial_traits_d<Poly1>;
+  const Poly1 m = PT1::Make_square_free()(z[0]);
+  // A root of B is one of A too: both lines meet q at that t, and t does not determine the point.
+  if (PT1::Gcd_up_to_constant_factor()(m, z[1]).degree() > 0) return std::nullopt;
+  const auto modulus = std::make_shared<const Modulus>(m);
+  for (const Real& alpha : real_roots(m)) out.push_back(make_point(alpha, modulus, {z[2], z[3], z[4]}, z[1]));
+  return out;
+}
+
 bool share_component(const Quadric& q1, const Quadric& q2) {
   // In generic coordinates with constant z-leading coefficients, Res_z ≡ 0 iff a common factor.
   for (const Shear& shear : kShears) {

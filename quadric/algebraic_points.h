@@ -65,6 +65,13 @@ std::vector<AlgebraicPoint> intersect(const Quadric& q1, const Quadric& q2, cons
 // the line lies on the surface.
 std::vector<AlgebraicPoint> intersect(const Quadric& q, const Vec3q& p, const Vec3q& d);
 
+// Every real point of {q = 0} on the two lines p + t(u ± √r d), r > 0 rational (the generator lines of a
+// cone in a plane through its axis), with p itself when q(p) = 0; nullopt when two of these points share
+// a parameter t (then ask intersect on the cone and the plane). Degree ≤ 4 and small coefficients, where
+// the three-surface intersect needs resultants. Throws PositiveDimensional when a line lies on the surface.
+std::optional<std::vector<AlgebraicPoint>> intersect_line_pair(const Quadric& q, const Vec3q& p, const Vec3q& u,
+                                                               const Vec3q& d, const Rational& r);
+
 // q1 and q2 share a surface component (a common plane of plane pairs, or equal up to a factor).
 bool share_component(const Quadric& q1, const Quadric& q2);
 

@@ -283,3 +283,68 @@ TEST(Intersect, GenericConesMatchAnIndependentNewtonSolve) {
     }
   }
 }
+
+namespace {
+
+// Two algebraic points are equal: their values along the three axes agree exactly.
+bool same(const AlgebraicPoint& a, const AlgebraicPoint& b) {
+  return a.compare_along(ex, b) == 0 && a.compare_along(ey, b) == 0 && a.compare_along(ez, b) == 0;
+}
+
+}  // namespace
+
+TEST(IntersectLinePair, KnownIrrationalPointsOnAPlane) {
+  // Lines t(ex ± √2 ez) meet z = 1 at t = ±1/√2: (±√2/2, 0, 1).
+  const auto points = intersect_line_pair(affine(ez, Vec3q{0, 0, 1}), origin, ex, ez, Rational(2));
+  ASSERT_TRUE(points.has_value());
+  ASSERT_EQ(points->size(), 2u);
+  const std::string h = "0.707106781186547524400844362105";
+  int found = 0;
+  for (const auto& p : *points) {
+    const auto d = p.decimals(30);
+    found += (d[0] == h || d[0] == "-" + h) && d[1] == "0.000000000000000000000000000000" &&
+             d[2] == "1.000000000000000000000000000000";
+  }
+  EXPECT_EQ(found, 2);
+  // The lines lie on the cone x² = z²/2 + ... : y = 0 plane contains both lines.
+  EXPECT_THROW(intersect_line_pair(affine(ey, origin), origin, ex, ez, Rational(2)), PositiveDimensional);
+}
+
+TEST(IntersectLinePair, AgreesWithTheThreeSurfaceSolveOnConeGenerators) {
+  // The generator lines of a cone |N|²|y|² = (1+mu²)(y·N)² in the plane through its axis perpendicular to
+  // e are v + t(mu N×e ± |e| N): the closed form must find exactly the points of intersect(cone, plane, q).
+  std::mt19937 rng(4);
+  std::uniform_int_distribution<int> small(-5, 5);
+  auto rnd = [&] { return Vec3q{small(rng), small(rng), small(rng)}; };
+  int compared = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const Vec3q v = rnd(), N = rnd(), e0 = rnd();
+    const Vec3q e = cross(N, e0);  // e ⊥ N
+    if (N == Vec3q{} || e == Vec3q{}) continue;
+    const Rational mu(1, 5 + trial % 3);
+    Mat3q A{};
+    const Rational nn = dot(N, N), k = 1 + mu * mu;
+    const Rational Ns[3] = {N.x, N.y, N.z};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) A[i][j] = (i == j ? nn : Rational(0)) - k * Ns[i] * Ns[j];
+    const Quadric cone = centred(A, v), plane = affine(e, v);
+    // q: another cone through v (trial odd: a shared apex), or a random quadric through a point of a line.
+    Quadric q = trial % 2 ? cone_through(v, rnd(), rnd(), rnd(), 1, small(rng) | 1, 2)
+                          : cone_through(rnd(), rnd(), rnd(), rnd(), small(rng) | 1, 1, small(rng) | 1);
+    const auto closed = intersect_line_pair(q, v, mu * cross(N, e), N, dot(e, e));
+    if (!closed) continue;
+    const auto general = intersect(cone, plane, q);
+    ASSERT_EQ(closed->size(), general.size());
+    for (const auto& p : *closed) {
+      int matches = 0;
+      for (const auto& g : general) matches += same(p, g);
+      EXPECT_EQ(matches, 1);
+      EXPECT_EQ(p.sign(cone), 0);
+      EXPECT_EQ(p.sign(plane), 0);
+      EXPECT_EQ(p.sign(q), 0);
+    }
+    ++compared;
+  }
+  EXPECT_GE(compared, 8);
+}
