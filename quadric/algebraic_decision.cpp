@@ -11,12 +11,15 @@
 #include "quadric/halfspace_filter.h"
 #include "quadric/lp_frame.h"
 
+#include <tbb/enumerable_thread_specific.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 namespace regrasp {
 namespace {
@@ -129,8 +132,59 @@ Quadric normalised(const Quadric& q) {
   return q;
 }
 
+// The exact coefficients as text: equal for equal quadrics (normalised ones: for equal surfaces).
+std::string quadric_key(const Quadric& q) {
+  std::ostringstream s;
+  for (const auto& row : q.A)
+    for (const Rational& a : row) s << a << ',';
+  s << q.b.x << ',' << q.b.y << ',' << q.b.z << ',' << q.c;
+  return s.str();
+}
+
+// The algebraic systems one thread has solved (papers/exact-method.md §6.8): the 16 pieces of a cell and
+// the 32 of a link are made of the same faces' surfaces, so most systems recur from piece to piece.
+// Entries are detached copies and every hit hands out detached copies again, so a point behaves exactly
+// as a freshly solved one: no decision, witness or digit depends on what the cache held, nor on threads.
+class SystemCache {
+ public:
+  // The points of the system named `key` (the ordered equations: solving is order-sensitive in its
+  // representation), from `solve` on a miss; PositiveDimensional is remembered and rethrown.
+  template <class Solve>
+  std::vector<AlgebraicPoint> points(const std::string& key, Solve solve) {
+    auto it = entries_.find(key);
+    if (it == entries_.end()) {
+      Entry e;
+      try {
+        for (const AlgebraicPoint& x : solve()) e.points.push_back(x.detached());
+      } catch (const PositiveDimensional&) {
+        e.positive_dimensional = true;
+      }
+      for (const AlgebraicPoint& x : e.points) bytes_ += x.bytes();
+      if (bytes_ > kBytes) {  // crude bound: start afresh (affects speed only)
+        entries_.clear();
+        bytes_ = 0;
+      }
+      it = entries_.emplace(key, std::move(e)).first;
+    }
+    if (it->second.positive_dimensional) throw PositiveDimensional("the system " + key + " is not finite");
+    std::vector<AlgebraicPoint> out;
+    for (const AlgebraicPoint& x : it->second.points) out.push_back(x.detached());
+    return out;
+  }
+
+ private:
+  static constexpr std::size_t kBytes = std::size_t{96} << 20;
+  struct Entry {
+    std::vector<AlgebraicPoint> points;
+    bool positive_dimensional = false;
+  };
+  std::unordered_map<std::string, Entry> entries_;
+  std::size_t bytes_ = 0;
+};
+
 struct Surface {
   Quadric q;
+  std::string key;               // quadric_key(q), names the systems formed with it
   std::size_t face;              // surfaces of one face are never combined with each other
   std::vector<Region> regions;   // one per patch carried (both sides of a face listed twice)
 };
@@ -252,6 +306,7 @@ struct AlgebraicPieceDecider::Impl {
   std::vector<std::array<PieceBoundary, kSides>> boundaries;  // per face, [above, below]
   std::vector<FacetedUnionVolumes> outer;                     // 8, 16, 32, 64 facets
   LpFrame frame;                                              // for the pruning LPs' double filter
+  mutable tbb::enumerable_thread_specific<SystemCache> caches;  // per thread: points are not thread-safe
 
   Impl(const Polyhedron& p, const Rational& m) : polyhedron(p), mu(m), frame(lp_frame(p)) {
     for (std::size_t f = 0; f < p.faces.size(); ++f)
@@ -278,8 +333,10 @@ struct PieceWork {
   std::vector<Surface> surfaces;              // surviving surfaces, deduplicated
   std::vector<Candidate> in_piece;            // candidates found in S
   std::map<std::pair<std::size_t, std::size_t>, bool> pair_meets;  // may_meet_pair's answers
+  SystemCache& cache;                          // this thread's solved systems
 
-  PieceWork(const AlgebraicPieceDecider::Impl& i, const std::vector<PieceFace>& piece) : impl(i) {
+  PieceWork(const AlgebraicPieceDecider::Impl& i, const std::vector<PieceFace>& piece)
+      : impl(i), cache(i.caches.local()) {
     for (const PieceFace& f : piece) {
       if (std::none_of(factors.begin(), factors.end(),
                        [&](const PieceFace& g) { return g.face == f.face && g.side == f.side; }))
@@ -331,13 +388,6 @@ struct PieceWork {
   bool collect_surfaces() {
     if (!may_meet({})) return false;
     std::map<std::string, std::size_t> index;
-    auto key = [](const Quadric& q) {
-      std::ostringstream s;
-      for (const auto& row : q.A)
-        for (const Rational& a : row) s << a << ',';
-      s << q.b.x << ',' << q.b.y << ',' << q.b.z << ',' << q.c;
-      return s.str();
-    };
     for (std::size_t i = 0; i < factors.size(); ++i) {
       const PieceBoundary& b = *bounds[i];
       std::vector<std::pair<const Patch*, Region>> patches;
@@ -347,11 +397,11 @@ struct PieceWork {
       for (auto& [p, r] : patches) {
         if (!may_meet({&r})) continue;
         const Quadric q = normalised(p->surface);
-        const std::string k = key(q);
+        const std::string k = quadric_key(q);
         auto it = index.find(k);
         if (it == index.end()) {
           index.emplace(k, surfaces.size());
-          surfaces.push_back({q, b.face, {std::move(r)}});
+          surfaces.push_back({q, k, b.face, {std::move(r)}});
         } else {
           surfaces[it->second].regions.push_back(std::move(r));
         }
@@ -494,7 +544,9 @@ struct PieceWork {
           if (common_apex3(sa, sb, sc)) continue;  // only the apex, a corner (C0), or common lines (§4)
           if (!may_meet_triple(sa, sb, sc)) continue;
           try {
-            for (AlgebraicPoint& x : intersect(sa.q, sb.q, sc.q)) consider(algebraic_candidate(std::move(x)));
+            for (AlgebraicPoint& x : cache.points("T" + sa.key + ";" + sb.key + ";" + sc.key,
+                                                  [&] { return intersect(sa.q, sb.q, sc.q); }))
+              consider(algebraic_candidate(std::move(x)));
           } catch (const PositiveDimensional&) {
             // three surfaces through a common curve: its points are critical points of pairs (C4)
           }
@@ -534,14 +586,17 @@ struct PieceWork {
     for (const PieceBoundary* b : bounds)
       if (b->face == face) any = b;
     const BoundaryCurve& ray = any->curves[curve];
-    try {
-      // The ray's line and its mirror in the axis: v + t(mu m ± |e| N), m = N × e for the edge it bounds.
+    // The ray's line and its mirror in the axis: v + t(mu m ± |e| N), m = N × e for the edge it bounds.
+    auto solve = [&] {
       const std::size_t n = any->vertices.size();
       const Vec3q e = any->vertices[(ray.strip + 1) % n] - any->vertices[ray.strip];
       auto points = intersect_line_pair(q, any->vertices[ray.index], impl.mu * cross(any->normal, e), any->normal,
                                         dot(e, e));
-      if (!points) points = intersect(ray.surfaces[0], ray.surfaces[1], q);
-      for (AlgebraicPoint& a : *points) {
+      return points ? *points : intersect(ray.surfaces[0], ray.surfaces[1], q);
+    };
+    try {
+      const std::string key = "R" + std::to_string(face) + "," + std::to_string(curve) + ";" + quadric_key(q);
+      for (AlgebraicPoint& a : cache.points(key, solve)) {
         const Candidate x = algebraic_candidate(std::move(a));
         auto sign_of = [&](const Quadric& l) { return x.sign(l); };
         if (std::any_of(bounds.begin(), bounds.end(),
@@ -568,7 +623,10 @@ struct PieceWork {
           continue;
         }
         try {
-          for (AlgebraicPoint& x : critical_points(c, sa.q, sb.q)) consider(algebraic_candidate(std::move(x)));
+          const std::string key = "C" + to_string(c.x) + "," + to_string(c.y) + "," + to_string(c.z) + ";" + sa.key +
+                                  ";" + sb.key;
+          for (AlgebraicPoint& x : cache.points(key, [&] { return critical_points(c, sa.q, sb.q); }))
+            consider(algebraic_candidate(std::move(x)));
         } catch (const PositiveDimensional&) {
           return false;
         }

@@ -309,6 +309,23 @@ std::array<std::string, 3> AlgebraicPoint::decimals(int digits) const {
 
 int AlgebraicPoint::degree() const { return rep_->alpha.polynomial().degree(); }
 
+AlgebraicPoint AlgebraicPoint::detached() const {
+  auto rep = std::make_shared<Rep>(*rep_);
+  const Real& a = rep_->alpha;
+  rep->alpha = a.is_rational() ? Real(a.rational()) : Real(a.polynomial(), a.low(), a.high());
+  return AlgebraicPoint(std::move(rep));
+}
+
+std::size_t AlgebraicPoint::bytes() const {
+  std::size_t n = 0;
+  auto add = [&](const Poly1& f) {
+    for (int k = 0; k <= f.degree(); ++k) n += 8 * mpz_size(f[k].mpz()) + 16;
+  };
+  for (const Poly1& f : rep_->numerator) add(f);
+  add(rep_->denominator);
+  return n;
+}
+
 // ---- Solving -------------------------------------------------------------------------------------------
 
 namespace {

@@ -43,6 +43,11 @@ class AlgebraicPoint {
   AlgebraicPointData data() const;
   // sign(c·this − c·other), exact, also for points of different solves.
   int compare_along(const Vec3q& c, const AlgebraicPoint& other) const;
+  // The same point with its own copy of α's isolating interval as it is now: refining one does not
+  // refine the other, so a cached point hands out copies that behave exactly as the point did when stored.
+  AlgebraicPoint detached() const;
+  // Approximate memory held by the point's polynomials, in bytes (for bounding caches).
+  std::size_t bytes() const;
 
   struct Rep;
   explicit AlgebraicPoint(std::shared_ptr<const Rep> rep);
