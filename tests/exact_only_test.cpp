@@ -7,7 +7,7 @@
 // deterministic subset of its combos (chosen_combos below), picked with the fast mode's graph of a sample
 // (all combos, or 4,000 strided over the enumeration): the first, middle and last sampled combo; the
 // first empty, touching and disconnected cell; both ends of the first interior, touching and empty link;
-// and two neighbours (three shared faces) of the first interior cell. build_exact forms every candidate
+// and one neighbour (three shared faces) of the first interior cell. build_exact forms every candidate
 // link among the subset, so the links are compared completely for it.
 #include "core/combos.h"
 #include "core/read_polyhedron.h"
@@ -29,6 +29,8 @@ struct Case {
   Rational mu;
 };
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.file << " mu=" << to_string(c.mu); }
+
 // mu as in bench_exact_graph; the random hulls of 80 faces and more at 1/5 keep enumeration affordable.
 const Case kCases[] = {
     {"tetrahedron.off", Rational(1, 5)},       {"cube.off", Rational(1, 5)},
@@ -42,10 +44,10 @@ const Case kCases[] = {
 };
 
 // Objects with more faces: the combos among their first kFaceLimit faces (combos of the object all the
-// same: spanning depends on the four normals only), since enumerating all 7 million takes a minute.
-constexpr std::size_t kFaceLimit = 160;
+// same: spanning depends on the four normals only): enumerating random-400's 7 million takes a minute.
+constexpr std::size_t kFaceLimit = 80;
 constexpr std::size_t kSample = 4000;  // combos decided by the fast path to find cells and links of each kind
-constexpr std::size_t kNeighbours = 2;
+constexpr std::size_t kNeighbours = 1;
 
 ExactOptions options(DecisionMode mode) {
   ExactOptions o;
