@@ -14,15 +14,32 @@ std::array<Vec3q, 4> nearest_contacts(const GraspVolumes& volumes, const Vec3q& 
 
 namespace {
 
-// A point of R_i(a) ∩ R_i(b) for each face, from the nearest contact points, or nullopt.
+// Where the segment [a, b] crosses the plane of the face, when a and b lie strictly on opposite sides:
+// x* = a + h_a / (h_a - h_b) (b - a), rational. It is in R(a) ∩ R(b) iff it is in F and the segment is
+// steep (a, b in x* ± K): the one overlap point a crossing of the face polygon can have on the segment.
+std::optional<Vec3q> plane_crossing(const UnionVolume& u, const Vec3q& a, const Vec3q& b) {
+  const Rational ha = scaled_height(u.polygon(), a), hb = scaled_height(u.polygon(), b);
+  if (sgn(ha) * sgn(hb) >= 0) return std::nullopt;
+  return a + Rational(ha / (ha - hb)) * (b - a);
+}
+
+// A point of R_i(a) ∩ R_i(b) for each face, from the nearest contact points or the plane crossing, or
+// nullopt. Every candidate is checked exactly against both regions.
 std::optional<std::array<Vec3q, 4>> overlap_points(const GraspVolumes& volumes, const Vec3q& a,
                                                    const std::array<Vec3q, 4>& ca, const Vec3q& b,
                                                    const std::array<Vec3q, 4>& cb) {
   std::array<Vec3q, 4> o;
   for (std::size_t i = 0; i < 4; ++i) {
-    if (in_contact_region(*volumes[i], a, cb[i]) && in_contact_region(*volumes[i], b, cb[i])) o[i] = cb[i];
-    else if (in_contact_region(*volumes[i], b, ca[i]) && in_contact_region(*volumes[i], a, ca[i])) o[i] = ca[i];
-    else return std::nullopt;
+    const UnionVolume& u = *volumes[i];
+    if (in_contact_region(u, a, cb[i]) && in_contact_region(u, b, cb[i])) {
+      o[i] = cb[i];
+    } else if (in_contact_region(u, b, ca[i]) && in_contact_region(u, a, ca[i])) {
+      o[i] = ca[i];
+    } else if (auto x = plane_crossing(u, a, b); x && in_contact_region(u, a, *x) && in_contact_region(u, b, *x)) {
+      o[i] = *x;
+    } else {
+      return std::nullopt;
+    }
   }
   return o;
 }

@@ -1,12 +1,14 @@
 // Finger moves of a plan (paper §III-B, §III-C): the slides that align a grasp while its concurrency point
-// moves from p to q inside one convex piece of a cell, and a recorder that turns moves into hand states
-// (each repositioning a slide, or a switching within the region when AlignBy asks for it).
+// moves from p to q in a cell, and a recorder that turns moves into hand states (each repositioning a
+// slide, or a switching within the region when AlignBy asks for it).
 //
 // Alignment: the segment [p, q] is halved until every step (a, b) has, for each face, a known point of
-// R_i(a) ∩ R_i(b) (the nearest contact point of b if it lies in R_i(a), or that of a if it lies in R_i(b)).
-// A finger still inside R_i(b) stays; another slides, x0 fixed at a, to that overlap point (R_i(a) is
-// convex, so the whole slide stays in it). Then x0 moves on to b. At q each finger ends at its nearest
-// contact point c_i(q). Terminates when [p, q] lies in the interior of one piece (papers/plans.md §3).
+// R_i(a) ∩ R_i(b): the nearest contact point of b if it lies in R_i(a), that of a if it lies in R_i(b), or,
+// when the step crosses the face's plane, the crossing point (in R_i(a) ∩ R_i(b) iff it is in F_i and the
+// step is steep). A finger still inside R_i(b) stays; another slides, x0 fixed at a, to that overlap point
+// (R_i(a) is convex, so the whole slide stays in it). Then x0 moves on to b. At q each finger ends at its
+// nearest contact point c_i(q). Terminates when [p, q] lies in the interior of one piece, or crosses
+// between pieces only steeply through the relative interior of face polygons (papers/plans.md §3).
 #pragma once
 
 #include "core/union_volume.h"
@@ -30,7 +32,8 @@ struct Slide {
 };
 
 // Inputs: volumes, positions[i] in R_i(p), p and q. Output: the slides, or nullopt when the halving needs
-// more than `max_steps` steps (the segment is not inside one piece's interior, or is too tight).
+// more than `max_steps` steps (the segment leaves the cell, crosses a face plane outside its polygon or not
+// steeply, or is too tight).
 std::optional<std::vector<Slide>> alignment_slides(const GraspVolumes& volumes, std::array<Vec3q, 4> positions,
                                                    const Vec3q& p, const Vec3q& q, std::size_t max_steps = 4096);
 

@@ -101,9 +101,10 @@ PlanRoadmap::PlanRoadmap(const Polyhedron& polyhedron, const SwitchingGraph& gra
     cell_index_.emplace(cell_graph[v].combo, v);
     witnesses_.push_back(find_cell(graph, cell_graph[v].combo)->witness);
   }
-  // Witness nodes first, so a cell's witness is the hub of its piece.
+  cell_nodes_.resize(cells_.size());
+  // Witness nodes first, so a cell's witness is the hub of its piece and the first of its nodes.
   for (std::size_t c = 0; c < cells_.size(); ++c)
-    if (witnesses_[c]) add_node({c, *witnesses_[c], std::nullopt, piece_pattern(c, *witnesses_[c])});
+    if (witnesses_[c]) connect_on_plane(add_node({c, *witnesses_[c], std::nullopt, piece_pattern(c, *witnesses_[c])}));
   for (auto [e, end] = boost::edges(cell_graph); e != end; ++e) {
     const LinkKey& key = cell_graph[*e].link;
     const Link* link = find_link(graph, key.first, key.second);
@@ -113,6 +114,42 @@ PlanRoadmap::PlanRoadmap(const Polyhedron& polyhedron, const SwitchingGraph& gra
     const std::size_t nb = add_node({b, *link->witness, key.first, piece_pattern(b, *link->witness)});
     add_arc(na, nb, true);
     add_arc(nb, na, true);
+    connect_on_plane(na);
+    connect_on_plane(nb);
+  }
+  PortalFinder finder(polyhedron, mu_);
+  for (std::size_t c = 0; c < cells_.size(); ++c) add_portals(c, finder);
+}
+
+void PlanRoadmap::connect_on_plane(std::size_t id) {
+  const Node node = nodes_[id];
+  if (node.pattern != kAlone) return;
+  const GraspVolumes v = volumes(node.cell);
+  std::optional<std::size_t> slot;
+  for (std::size_t i = 0; i < 4; ++i) {
+    if (sgn(scaled_height(v[i]->polygon(), node.point)) != 0) continue;
+    if (slot) return;  // on two planes: left alone
+    slot = i;
+  }
+  if (!slot) return;
+  const std::optional<Portal> portal = portal_at(v, *slot, node.point);
+  if (!portal) return;
+  const std::uint32_t bit = std::uint32_t{1} << *slot;
+  for (auto [point, pattern] : {std::pair{portal->above, portal->above_pattern}, std::pair{portal->below, portal->above_pattern | bit}}) {
+    const std::size_t nudge = add_node({node.cell, point, std::nullopt, pattern});
+    add_arc(id, nudge, false);
+    add_arc(nudge, id, false);
+  }
+}
+
+void PlanRoadmap::add_portals(std::size_t cell, PortalFinder& finder) {
+  const std::uint32_t one = 1;
+  for (const Portal& portal : finder.portals(volumes(cell))) {
+    const std::size_t above = add_node({cell, portal.above, std::nullopt, portal.above_pattern});
+    const std::size_t below = add_node({cell, portal.below, std::nullopt, portal.above_pattern | (one << portal.slot)});
+    add_arc(above, below, false);
+    add_arc(below, above, false);
+    ++portal_count_;
   }
 }
 
@@ -122,20 +159,13 @@ GraspVolumes PlanRoadmap::volumes(std::size_t cell) const {
 }
 
 std::uint32_t PlanRoadmap::piece_pattern(std::size_t cell, const Vec3q& x) const {
-  std::uint32_t pattern = 0;
-  const GraspVolumes v = volumes(cell);
-  for (std::size_t i = 0; i < 4; ++i) {
-    if (v[i]->locate(x) != Location::inside) return kAlone;
-    const int s = sgn(scaled_height(v[i]->polygon(), x));
-    if (s == 0) return kAlone;
-    if (s < 0) pattern |= 1u << i;
-  }
-  return pattern;
+  return strict_piece_pattern(volumes(cell), x).value_or(kAlone);
 }
 
 std::size_t PlanRoadmap::add_node(Node node) {
   const std::size_t id = boost::add_vertex(roadmap_);
   nodes_.push_back(node);
+  cell_nodes_[node.cell].push_back(id);
   if (node.pattern != kAlone) {
     auto [hub, fresh] = hubs_.emplace(std::pair{node.cell, node.pattern}, id);
     if (!fresh) {
@@ -173,9 +203,10 @@ std::optional<std::size_t> PlanRoadmap::component(const Combo& combo) const {
 GraspCheck PlanRoadmap::check(const std::array<FingerContact, 4>& contacts) const {
   Combo faces{contacts[0].face, contacts[1].face, contacts[2].face, contacts[3].face};
   std::sort(faces.begin(), faces.end());
+  // The cell's nodes as candidates (the witness first): an x0 at a node starts or ends the search there.
   std::vector<Vec3q> candidates;
-  if (auto it = cell_index_.find(faces); it != cell_index_.end() && witnesses_[it->second])
-    candidates.push_back(*witnesses_[it->second]);
+  if (auto it = cell_index_.find(faces); it != cell_index_.end())
+    for (std::size_t id : cell_nodes_[it->second]) candidates.push_back(nodes_[id].point);
   return check_grasp(polyhedron_, mu_, contacts, candidates);
 }
 
@@ -230,6 +261,12 @@ PlanRoadmap::Endpoint PlanRoadmap::resolve(const GraspSpec& spec, bool is_start)
                                                " is not an interior cell of this graph (" + method_ + ")");
     end.cell = it->second;
   }
+  // A node at x0 (the witness of a combo, a node chosen as x0 of contacts), else the hub of x0's piece.
+  for (std::size_t id : cell_nodes_[end.cell])
+    if (nodes_[id].point == end.x0) {
+      end.hub = id;
+      return end;
+    }
   const std::uint32_t pattern = piece_pattern(end.cell, end.x0);
   if (auto hub = hubs_.find({end.cell, pattern}); pattern != kAlone && hub != hubs_.end()) end.hub = hub->second;
   return end;
@@ -277,7 +314,8 @@ Plan PlanRoadmap::plan(const GraspSpec& start_spec, const GraspSpec& goal_spec, 
   };
   if (!start.hub || !goal.hub)
     throw unreachable(std::string("the ") + (start.hub ? "goal" : "start") +
-                      " concurrency point shares its convex piece with no node of its cell");
+                      " concurrency point lies in a convex piece of its cell with no roadmap node (no witness, link "
+                      "witness or portal found there)");
 
   const std::size_t n = boost::num_vertices(roadmap_);
   std::vector<std::size_t> predecessor(n);
@@ -314,7 +352,8 @@ Plan PlanRoadmap::plan(const GraspSpec& start_spec, const GraspSpec& goal_spec, 
   }
   if (!reached || distance[*reached] == kInfinite) {
     const bool same = components_[start.cell] == components_[goal.cell];
-    throw unreachable(same ? "no path of same-piece alignments and switchings joins them (papers/plans.md §4)"
+    throw unreachable(same ? "no path of alignments (inside pieces and through the portals found between "
+                             "them) and switchings joins them; the roadmap is sound, not complete (papers/plans.md §4)"
                            : "start and goal lie in different components");
   }
   std::vector<std::size_t> path{*reached};

@@ -1,16 +1,19 @@
 // Regrasp plan search (SPEC §6): a roadmap on a switching graph, searched with Boost.Graph's Dijkstra for
 // the plan with the fewest finger moves (or the fewest switchings, then moves), turned into hand states.
 //
-// Roadmap nodes are concurrency points in a cell: its witness and the witness of each of its links. Two
-// nodes of one cell are joined (by a finger alignment) when they lie strictly inside the same convex piece
-// (same height signs, all non-zero): never across pieces, so never across two components of a cell. A link
-// joins its point in both cells (a switching: place, lift). Alignment costs are computed when the search
-// first needs them. Papers/plans.md gives the cost model and what the roadmap can miss.
+// Roadmap nodes are concurrency points in a cell: its witness, the witness of each of its links, and the two
+// nudges of each portal between two of its convex pieces (graph/cell_portals.h). Two nodes of one cell are
+// joined (by a finger alignment) when they lie strictly inside the same convex piece (same height signs, all
+// non-zero), and a portal's nudges are joined through the face polygon between their pieces: pieces are
+// joined only where they meet with room, so never across two components of a cell. A link joins its point
+// in both cells (a switching: place, lift). Alignment costs are computed when the search first needs them.
+// Sound, not complete: papers/plans.md §4 gives the cost model and what the roadmap can miss.
 #pragma once
 
 #include "core/input_error.h"
 #include "core/polyhedron.h"
 #include "core/union_volume.h"
+#include "graph/cell_portals.h"
 #include "graph/plan_moves.h"
 #include "graph/grasp_check.h"
 #include "graph/plan.h"
@@ -68,6 +71,8 @@ class PlanRoadmap {
   const std::vector<Combo>& cells() const { return cells_; }
   std::optional<std::size_t> component(const Combo& combo) const;
   std::size_t node_count() const { return boost::num_vertices(roadmap_); }
+  // Portals found between pieces of the cells (two nodes each).
+  std::size_t portal_count() const { return portal_count_; }
 
  private:
   struct Node {
@@ -86,6 +91,9 @@ class PlanRoadmap {
   GraspVolumes volumes(std::size_t cell) const;
   std::uint32_t piece_pattern(std::size_t cell, const Vec3q& x) const;
   std::size_t add_node(Node node);
+  // Joins a node on exactly one face plane (in the open polygon) to its nudges into the two pieces there.
+  void connect_on_plane(std::size_t id);
+  void add_portals(std::size_t cell, PortalFinder& finder);
   void add_arc(std::size_t from, std::size_t to, bool switching);
   std::uint64_t alignment_cost(std::size_t arc_id);
   struct Endpoint {
@@ -105,6 +113,8 @@ class PlanRoadmap {
   std::vector<Combo> cells_;
   std::map<Combo, std::size_t> cell_index_;
   std::vector<std::optional<Vec3q>> witnesses_;
+  std::vector<std::vector<std::size_t>> cell_nodes_;  // per cell, its nodes; the witness node first
+  std::size_t portal_count_ = 0;
   std::vector<std::size_t> components_;
   std::vector<Node> nodes_;
   std::map<std::pair<std::size_t, std::uint32_t>, std::size_t> hubs_;  // (cell, pattern) -> node

@@ -40,6 +40,11 @@ std::map<Combo, std::vector<Vec3q>> cell_points(const SwitchingGraph& g) {
   return points;
 }
 
+std::string combo_text(const Combo& c) {
+  return "{" + std::to_string(c[0]) + "," + std::to_string(c[1]) + "," + std::to_string(c[2]) + "," +
+         std::to_string(c[3]) + "}";
+}
+
 class PlansOnObject : public ::testing::TestWithParam<ObjectCase> {};
 
 TEST_P(PlansOnObject, RandomReachablePairsPassVerifyPlan) {
@@ -55,7 +60,9 @@ TEST_P(PlansOnObject, RandomReachablePairsPassVerifyPlan) {
 
   std::mt19937_64 rng(2024);
   auto pick = [&rng](std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng); };
-  std::size_t planned = 0, attempts = 0, unreachable = 0;
+  // Every pair in one component of the cell graph must plan: no failure is skipped (papers/plans.md §7 says
+  // why the graph component is the true reachability on these objects).
+  std::size_t planned = 0, attempts = 0;
   while (planned < 20 && attempts < 400) {
     ++attempts;
     const Combo start_cell = cells[pick(cells.size())];
@@ -85,9 +92,7 @@ TEST_P(PlansOnObject, RandomReachablePairsPassVerifyPlan) {
     try {
       plan = roadmap.plan(start, goal);
     } catch (const PlanFailure& failure) {
-      ASSERT_EQ(failure.kind, PlanFailure::Kind::unreachable) << failure.what();
-      ++unreachable;
-      continue;
+      FAIL() << combo_text(start_cell) << " -> " << combo_text(goal_cell) << ": " << failure.what();
     }
     const PlanVerdict verdict = verify_plan(p, plan, VerifyOptions{8, planned == 0});
     ASSERT_TRUE(verdict.ok()) << verdict.errors.front();
@@ -111,7 +116,7 @@ TEST_P(PlansOnObject, RandomReachablePairsPassVerifyPlan) {
     EXPECT_EQ(read_plan(file, "round trip"), plan);
     ++planned;
   }
-  EXPECT_EQ(planned, 20u) << attempts << " attempts, " << unreachable << " unreachable through the roadmap";
+  EXPECT_EQ(planned, 20u) << attempts << " attempts";
 }
 
 INSTANTIATE_TEST_SUITE_P(
