@@ -122,7 +122,9 @@ TEST(CrossingAlignment, WitnessOnAFacePlaneIsJoinedToThePiecesBesideIt) {
   g.mu = kMu;
   g.method.name = "handmade";
   g.combos = {t.combo};
-  g.cells[t.combo] = Cell{CellStatus::interior, t.centroid, std::nullopt, {}, std::nullopt};
+  Cell cell;
+  cell.witness = t.centroid;
+  g.cells[t.combo] = cell;
   PlanRoadmap roadmap(t.p, g);
   const Vec3q n = t.p.faces[0].normal;
   for (const Rational& step : {Rational(1, 32), Rational(-1, 32)}) {
@@ -190,8 +192,11 @@ TEST(CrossingAlignment, ExactPaperD42PairsBeyondOnePiecePlanThroughAFacePolygon)
   const Polyhedron p = read_polyhedron(path);
   SwitchingGraph g = build_exact(p, kMu, enumerate_combos(face_normals(p), kMu), {});
   g.object = {path, p.faces.size(), geometry_hash(p)};
-  for (const auto& [combo, cell] : g.cells)
-    if (cell.status == CellStatus::interior) ASSERT_EQ(cell.components, std::optional<std::size_t>(1));
+  for (const auto& [combo, cell] : g.cells) {
+    if (cell.status == CellStatus::interior) {
+      ASSERT_EQ(cell.components, std::optional<std::size_t>(1));
+    }
+  }
   PlanRoadmap roadmap(p, g);
   SamePieceModel model(p, g);
   const std::vector<Combo>& cells = roadmap.cells();

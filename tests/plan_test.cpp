@@ -96,11 +96,13 @@ TEST_P(PlansOnObject, RandomReachablePairsPassVerifyPlan) {
     }
     const PlanVerdict verdict = verify_plan(p, plan, VerifyOptions{8, planned == 0});
     ASSERT_TRUE(verdict.ok()) << verdict.errors.front();
-    if (planned == 0)
+    if (planned == 0) {
       for (const StateVerdict& s : verdict.states) EXPECT_TRUE(s.proposition1);
+    }
     // The plan starts at the start grasp and ends at the goal.
-    if (start.contacts)
+    if (start.contacts) {
       for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(*plan.states.front().fingers[i], (*start.contacts)[i]);
+    }
     EXPECT_EQ(grasp_faces(plan.states.front()), start_cell);
     EXPECT_EQ(grasp_faces(plan.states.back()), goal_cell);
     if (goal.contacts) {
