@@ -33,7 +33,8 @@ std::optional<PiecePattern> strict_piece_pattern(const GraspVolumes& volumes, co
   return pattern;
 }
 
-std::optional<Portal> portal_at(const GraspVolumes& volumes, std::size_t slot, const Vec3q& x) {
+std::optional<Portal> portal_at(const GraspVolumes& volumes, std::size_t slot, const Vec3q& x,
+                                std::optional<Rational> reach) {
   const FacePolygon& face = volumes[slot]->polygon();
   if (sgn(scaled_height(face, x)) != 0) return std::nullopt;
   if (plane_region(face, integer_point(x)).kind != PlaneRegion::Kind::interior) return std::nullopt;
@@ -46,15 +47,17 @@ std::optional<Portal> portal_at(const GraspVolumes& volumes, std::size_t slot, c
     if (s == 0) return std::nullopt;
     if (s < 0) pattern |= PiecePattern{1} << j;
   }
-  // Start from a step of about the polygon's first edge and halve: x is interior to the open sets
-  // int P_j^{s_j}, so some 2^-k puts both nudges inside.
-  const Vec3q& e = face.edges[0];
-  const Rational reach = abs(e.x) + abs(e.y) + abs(e.z);
+  // Start from a step of about `reach` (default: the polygon's first edge) and halve: x is interior to the
+  // open sets int P_j^{s_j}, so some 2^-k puts both nudges inside.
+  if (!reach || sgn(*reach) <= 0) {
+    const Vec3q& e = face.edges[0];
+    reach = abs(e.x) + abs(e.y) + abs(e.z);
+  }
   const Vec3q& n = face.normal;
   const Rational n1 = abs(n.x) + abs(n.y) + abs(n.z);
   Rational eps(1);
-  while (eps * n1 > reach) eps /= 2;
-  while (eps * n1 * 2 <= reach) eps *= 2;
+  while (eps * n1 > *reach) eps /= 2;
+  while (eps * n1 * 2 <= *reach) eps *= 2;
   for (int k = 0; k < kMaxHalvings; ++k, eps /= 2) {
     const Vec3q above = x + eps * n, below = x - eps * n;
     if (strict_piece_pattern(volumes, above) == pattern && strict_piece_pattern(volumes, below) == (pattern | bit))
@@ -117,7 +120,8 @@ std::optional<Portal> PortalFinder::find(const GraspVolumes& volumes, PiecePatte
   const Vec3q y{rational_from_double(world.x), rational_from_double(world.y), rational_from_double(world.z)};
   // Exactly onto the plane: y - h'(y) N / |N|^2.
   const Vec3q x = y - Rational(scaled_height(face, y) / face.normal_sq) * face.normal;
-  std::optional<Portal> portal = portal_at(volumes, slot, x);
+  // The slack bounds the room around x in the frame's units (rows have |g|_1 = 1): start the nudges there.
+  std::optional<Portal> portal = portal_at(volumes, slot, x, rational_from_double(s.t * frame_.scale_d / 2));
   if (!portal || portal->above_pattern != pattern) return std::nullopt;
   return portal;
 }

@@ -36,10 +36,13 @@ struct Portal {
 // nullopt otherwise (x on a face plane or not interior to the cell).
 std::optional<PiecePattern> strict_piece_pattern(const GraspVolumes& volumes, const Vec3q& x);
 
-// Inputs: the four union volumes of a cell, a slot and a point x. The portal at x when x is exactly on the
-// plane of F_slot, in its open polygon, and strictly inside the other three union volumes with non-zero
-// heights; ε = 2^-k (N_slot as given) is halved until both nudges are strictly inside their pieces.
-std::optional<Portal> portal_at(const GraspVolumes& volumes, std::size_t slot, const Vec3q& x);
+// Inputs: the four union volumes of a cell, a slot, a point x, and optionally an estimate of the room around
+// x (default: the size of the polygon's first edge). The portal at x when x is exactly on the plane of
+// F_slot, in its open polygon, and strictly inside the other three union volumes with non-zero heights;
+// ε = 2^-k (N_slot as given, ε |N_slot|_1 at most `reach`) is halved until both nudges are strictly inside
+// their pieces.
+std::optional<Portal> portal_at(const GraspVolumes& volumes, std::size_t slot, const Vec3q& x,
+                                std::optional<Rational> reach = std::nullopt);
 
 // Proposes and checks portals of cells of one object, with the faceted rows of each face side cached.
 class PortalFinder {
