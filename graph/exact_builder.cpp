@@ -376,7 +376,7 @@ SwitchingGraph build_exact(const Polyhedron& polyhedron, const Rational& mu, std
     std::vector<std::optional<CellGeometry>> geometry(combos.size());
     Progress progress("exact geometry", combos.size(), !options.progress);
     tbb::parallel_for(std::size_t{0}, combos.size(), [&](std::size_t i) {
-      if (cells[i].status != PieceStatus::empty) geometry[i] = algebraic.focus_cell_geometry(combos[i]);
+      if (cells[i].status != PieceStatus::empty) geometry[i] = algebraic.focus_cell_geometry(combos[i], cells[i].pieces);
       progress.advance(1);
     });
     for (std::size_t i = 0; i < combos.size(); ++i) g.cells[combos[i]].geometry = std::move(geometry[i]);

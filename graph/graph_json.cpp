@@ -64,7 +64,10 @@ json pieces_json(const std::vector<PieceCertificate>& pieces) {
 json geometry_json(const CellGeometry& geometry) {
   json vertices = json::array();
   for (const AlgebraicPointData& v : geometry.vertices) vertices.push_back(algebraic_point_json(v));
-  return {{"vertices", vertices}, {"box_min", geometry.box_min}, {"box_max", geometry.box_max}};
+  return {{"vertices", vertices},
+          {"box_min", geometry.box_min},
+          {"box_max", geometry.box_max},
+          {"box_tight", geometry.box_tight}};
 }
 
 json parameter_json(const MethodParameter& p) {
@@ -326,6 +329,12 @@ class Reader {
       g.vertices.push_back(algebraic_point(vertices[i], index(path(where, "vertices"), i)));
     g.box_min = decimal_triple(v, "box_min", where);
     g.box_max = decimal_triple(v, "box_max", where);
+    if (v.contains("box_tight")) {  // absent in older files: no tightness claimed
+      const json& t = v["box_tight"];
+      if (!t.is_array() || t.size() != 3 || !std::all_of(t.begin(), t.end(), [](const json& b) { return b.is_boolean(); }))
+        fail(path(where, "box_tight"), "expected three booleans");
+      for (std::size_t k = 0; k < 3; ++k) g.box_tight[k] = t[k].get<bool>();
+    }
     return g;
   }
 

@@ -6,6 +6,7 @@
 #include "quadric/algebraic_points.h"
 #include "quadric/boundary_patches.h"
 #include "quadric/certificate_search.h"
+#include "quadric/double_piece_lp.h"
 #include "quadric/faceted_pyramid.h"
 #include "quadric/faceted_volume.h"
 #include "quadric/halfspace_filter.h"
@@ -15,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -317,8 +319,6 @@ struct AlgebraicPieceDecider::Impl {
   const PieceBoundary& boundary(const PieceFace& f) const { return boundaries[f.face][side_index(f.side)]; }
 
   PieceDecision decide(const std::vector<PieceFace>& piece) const;
-  CellGeometry focus_cell_geometry(const Combo& combo) const;
-  bool on_three_patches(const Candidate& x, const Combo& combo) const;
 };
 
 namespace {
@@ -634,68 +634,6 @@ struct PieceWork {
     return true;
   }
 
-  // C4 for a coordinate direction c (not generic): a pair with a face plane normal to c is level along
-  // the plane (its extreme points are C1–C3 points); cones with a level generator line add that line's
-  // meetings with the other factors (like C1). False when another system is positive-dimensional.
-  bool axis_candidates(const Vec3q& c) {
-    auto level_plane = [&](const Quadric& q) { return q.is_affine() && cross(q.b, c) == Vec3q{}; };
-    for (std::size_t a = 0; a < surfaces.size(); ++a)
-      for (std::size_t b = a + 1; b < surfaces.size(); ++b) {
-        const Surface &sa = surfaces[a], &sb = surfaces[b];
-        if (sa.face == sb.face || structural_pair(sa, sb) || !may_meet_pair(a, b)) continue;
-        if (level_plane(sa.q) || level_plane(sb.q) || share_component(sa.q, sb.q)) continue;
-        if (common_apex(sa, sb)) continue;  // lines through the apex: their ends are C0–C3 points
-        try {
-          for (AlgebraicPoint& x : critical_points(c, sa.q, sb.q)) consider(algebraic_candidate(std::move(x)));
-        } catch (const PositiveDimensional&) {
-          return false;
-        }
-      }
-    for (const PieceBoundary* b : bounds) {
-      // A = |N|²I − (1+mu²)NNᵀ, A⁻¹c = (c + (1+mu²)(c·N)/(|N|² − (1+mu²)|N|²) N)/|N|²; level iff cᵀA⁻¹c = 0.
-      const Vec3q& N = b->normal;
-      const Rational nn = dot(N, N), k = 1 + impl.mu * impl.mu;
-      const Vec3q d = c + (k * dot(c, N) / (nn - k * nn)) * N;
-      if (sgn(dot(c, d)) != 0) continue;
-      for (std::size_t v = 0; v < b->vertices.size(); ++v) {
-        const BoundaryCurve fake{CurveKind::face_edge, 0, 0, {}, {}};
-        for (std::size_t j = 0; j < factors.size(); ++j) {
-          if (bounds[j]->face == b->face) continue;
-          for (const Quadric* l : region_planes(*bounds[j])) line_meets(*l, b->vertices[v], d, fake);
-          for (const Surface& s : surfaces)
-            if (s.face == bounds[j]->face) line_meets(s.q, b->vertices[v], d, fake);
-        }
-      }
-    }
-    return true;
-  }
-
-  // A certified bound beyond the extreme of c·x over the outer faceted piece at 64 facets (so over S):
-  // the outer piece ∩ {c·x ≤ β} is empty for the returned β (exact LPs, bisection from a point of S).
-  Rational outer_bound(const Vec3q& c, const std::vector<PieceFace>& piece, const Rational& start) const {
-    FacetedVolume v;
-    for (const PieceFace& f : piece) {
-      const auto& h = impl.outer.back().volume(f.face, f.side).halfspaces;
-      v.halfspaces.insert(v.halfspaces.end(), h.begin(), h.end());
-    }
-    auto empty_below = [&](const Rational& beta) {  // outer ∩ {c·x ≤ β} = ∅
-      FacetedVolume w = v;
-      w.halfspaces.push_back(*halfspace(affine(-1 * c, Vec3q{}) + Quadric{Mat3q{}, Vec3q{}, beta}));
-      return solve_piece({&w}).status == PieceStatus::empty;
-    };
-    Rational step = 1, out = start - step;
-    while (!empty_below(out)) {
-      step *= 2;
-      out = start - step;
-    }
-    Rational in = start;  // c·x ≤ in is met (a point of S)
-    for (int k = 0; k < 40; ++k) {
-      const Rational mid = (in + out) / 2;
-      (empty_below(mid) ? out : in) = mid;
-    }
-    return out;
-  }
-
   // A rational point strictly inside every factor near the centroid of the points found in S.
   std::optional<Vec3q> interior_witness() const {
     if (in_piece.size() < 2) return std::nullopt;
@@ -997,70 +935,347 @@ std::string rounded(const Rational& q, int digits, bool up) {
 
 }  // namespace
 
-// x lies on the patches of at least three distinct surfaces of the combo's factors (C1/C2 candidates
-// from region planes, and candidates inside a factor, are not vertices of the cell).
-bool AlgebraicPieceDecider::Impl::on_three_patches(const Candidate& x, const Combo& combo) const {
-  std::vector<Quadric> on;
-  auto sign_of = [&](const Quadric& q) { return x.sign(q); };
-  for (std::size_t f : combo)
-    for (const PieceBoundary& b : boundaries[f]) {
-      std::vector<const Patch*> patches = {&b.face_patch};
-      for (const Patch& p : b.strips) patches.push_back(&p);
-      for (const Patch& p : b.cones) patches.push_back(&p);
-      for (const Patch* p : patches) {
-        const Quadric q = normalised(p->surface);
-        if (std::find(on.begin(), on.end(), q) == on.end() && patch_contains(*p, sign_of)) on.push_back(q);
-      }
-    }
-  return on.size() >= 3;
+// ---- Cell geometry (papers/exact-method.md §6.5) -------------------------------------------------------
+//
+// The cell C = U_a ∩ U_b ∩ U_c ∩ U_d is handled as one set, not piece by piece: its boundary patches are
+// the strips and cone sectors of every P_f^± (face polygons lie inside U_f and bound no cell), each
+// system of their surfaces is solved once, and the non-empty pieces only prune (exact LPs).
+
+namespace {
+
+// The patterns (bit k set: face k of the combo below) that list face k on side s.
+unsigned patterns_with(std::size_t k, Side s) {
+  unsigned m = 0;
+  for (unsigned p = 0; p < 16; ++p)
+    if (((p >> k) & 1u) == (s == Side::below ? 1u : 0u)) m |= 1u << p;
+  return m;
 }
 
-CellGeometry AlgebraicPieceDecider::Impl::focus_cell_geometry(const Combo& combo) const {
-  CellGeometry out;
+// A boundary patch of the cell, with the non-empty pieces whose outer faceted piece meets its region.
+struct CellPatch {
+  std::size_t slot;  // position of its face in the combo
+  Side side;
+  const Patch* patch;
+  Region region;
+  unsigned pieces;
+};
+
+// A surface carrying boundary patches of one face of the cell (identical ones merged).
+struct CellSurface {
+  Surface surface;
+  std::size_t slot;
+  std::vector<std::size_t> patches;  // into CellWork::patches
+};
+
+// Exactly: no point satisfies every g·x ≥ b (the certified double filter, else the exact LP).
+bool disjoint(const std::vector<HalfSpace>& rows, const LpFrame& frame) {
+  switch (filter_halfspaces(frame, rows)) {
+    case HalfSpaceFilter::nonempty_likely: return false;
+    case HalfSpaceFilter::empty: return true;
+    case HalfSpaceFilter::unknown: break;
+  }
+  FacetedVolume v;
+  v.halfspaces = rows;
+  return solve_piece({&v}).status == PieceStatus::empty;
+}
+
+// A certified bound beyond the extreme of c·x over the outer piece `rows` (so over the true piece): the
+// rows ∩ {c·x ≤ β} are disjoint (proved as in `disjoint`) for the returned β; bisection from `start`, a
+// value met there.
+Rational outer_bound(const Vec3q& c, const std::vector<HalfSpace>& rows, const Rational& start, const LpFrame& frame) {
+  auto empty_below = [&](const Rational& beta) {  // rows ∩ {c·x ≤ β} = ∅
+    std::vector<HalfSpace> w = rows;
+    w.push_back(*halfspace(affine(-1 * c, Vec3q{}) + Quadric{Mat3q{}, Vec3q{}, beta}));
+    return disjoint(w, frame);
+  };
+  Rational step = 1, out = start - step;
+  while (!empty_below(out)) {
+    step *= 2;
+    out = start - step;
+  }
+  Rational in = start;
+  for (int k = 0; k < 40; ++k) {
+    const Rational mid = (in + out) / 2;
+    (empty_below(mid) ? out : in) = mid;
+  }
+  return out;
+}
+
+Vec3q axis(int k) {
+  Vec3q e{};
+  (k == 0 ? e.x : k == 1 ? e.y : e.z) = 1;
+  return e;
+}
+
+struct CellWork {
+  const AlgebraicPieceDecider::Impl& impl;
+  const Combo& combo;
+  PieceWork faces;                                // the combo's faces: shared edges and apexes of surfaces
+  std::array<std::vector<HalfSpace>, 16> outer;   // the outer faceted piece of each pattern at 8 facets
+  unsigned non_empty = 0;                         // patterns of the non-empty pieces
+  std::vector<CellPatch> patches;
+  std::vector<CellSurface> surfaces;
   std::vector<Candidate> vertices;
-  std::array<std::optional<Rational>, 3> lo, hi;  // outward 31-digit bounds of the extremes
-  for (int pattern = 0; pattern < 16; ++pattern) {
+  std::vector<Candidate> extremes;                // further points of C that may attain a box extreme
+  const LpFrame& frame;
+
+  CellWork(const AlgebraicPieceDecider::Impl& i, const Combo& c, const std::array<PieceStatus, 16>& statuses)
+      : impl(i), combo(c), faces(i, pattern_piece(0)), frame(i.frame) {
+    for (unsigned p = 0; p < 16; ++p) {
+      if (statuses[p] == PieceStatus::empty) continue;
+      non_empty |= 1u << p;
+      for (const PieceFace& f : pattern_piece(p)) {
+        const auto& h = impl.outer[0].volume(f.face, f.side).halfspaces;
+        outer[p].insert(outer[p].end(), h.begin(), h.end());
+      }
+    }
+    std::map<std::string, std::size_t> index;
+    for (std::size_t k = 0; k < 4; ++k)
+      for (Side s : {Side::above, Side::below}) {
+        const PieceBoundary& b = boundary(k, s);
+        for (std::size_t j = 0; j < b.strips.size(); ++j) add_patch(k, s, b.strips[j], strip_region(b, j), index);
+        for (const Patch& cone : b.cones) add_patch(k, s, cone, patch_region(cone), index);
+      }
+  }
+
+  std::vector<PieceFace> pattern_piece(unsigned p) const {
     std::vector<PieceFace> piece;
-    for (int i = 0; i < 4; ++i) piece.push_back({combo[i], (pattern >> i & 1) ? Side::below : Side::above});
-    PieceWork work(*this, piece);
-    if (!work.collect_surfaces()) continue;
-    work.corner_candidates();
-    work.edge_candidates();
-    work.ray_candidates();
-    work.triple_candidates();
-    for (const Candidate& x : work.in_piece)
-      if (on_three_patches(x, combo) &&
-          std::none_of(vertices.begin(), vertices.end(), [&](const Candidate& y) { return same_point(x, y); }))
-        vertices.push_back(x);
-    std::array<bool, 3> exact{};
-    for (int axis = 0; axis < 3; ++axis) {
-      Vec3q e{};
-      (axis == 0 ? e.x : axis == 1 ? e.y : e.z) = 1;
-      exact[axis] = work.axis_candidates(e);
+    for (std::size_t k = 0; k < 4; ++k) piece.push_back({combo[k], (p >> k & 1u) ? Side::below : Side::above});
+    return piece;
+  }
+  const PieceBoundary& boundary(std::size_t slot, Side s) const { return impl.boundaries[combo[slot]][side_index(s)]; }
+
+  // The outer piece of pattern p meets every region; false proves that the true piece misses them.
+  bool outer_meets(unsigned p, const std::vector<const Region*>& regions) const {
+    std::vector<HalfSpace> rows = outer[p];
+    for (const Region* r : regions) rows.insert(rows.end(), r->begin(), r->end());
+    return !disjoint(rows, frame);
+  }
+  // The non-empty pieces among `mask` whose outer piece meets every region.
+  unsigned meeting(unsigned mask, const std::vector<const Region*>& regions) const {
+    unsigned out = 0;
+    for (unsigned p = 0; p < 16; ++p)
+      if ((mask & non_empty & (1u << p)) && outer_meets(p, regions)) out |= 1u << p;
+    return out;
+  }
+
+  void add_patch(std::size_t slot, Side s, const Patch& patch, Region region, std::map<std::string, std::size_t>& index) {
+    const unsigned pieces = meeting(patterns_with(slot, s), {&region});
+    if (!pieces) return;
+    const Quadric q = normalised(patch.surface);
+    std::ostringstream key;
+    key << slot << ':';
+    for (const auto& row : q.A)
+      for (const Rational& a : row) key << a << ',';
+    key << q.b.x << ',' << q.b.y << ',' << q.b.z << ',' << q.c;
+    auto it = index.find(key.str());
+    if (it == index.end()) {
+      it = index.emplace(key.str(), surfaces.size()).first;
+      surfaces.push_back({Surface{q, combo[slot], {}}, slot, {}});
     }
-    // A curve level along an axis: that axis gets certified outer bounds instead (papers §6.5).
-    for (int axis = 0; axis < 3; ++axis) {
-      if (exact[axis] || work.in_piece.empty()) continue;
-      Vec3q e{};
-      (axis == 0 ? e.x : axis == 1 ? e.y : e.z) = 1;
-      const Vec3q x = work.in_piece.front().approximation(20);
-      const Rational at = axis == 0 ? x.x : axis == 1 ? x.y : x.z;
-      const Rational low = work.outer_bound(e, piece, at), high = -work.outer_bound(-e, piece, -at);
-      if (!lo[axis] || low < *lo[axis]) lo[axis] = low;
-      if (!hi[axis] || high > *hi[axis]) hi[axis] = high;
-    }
-    for (const Candidate& x : work.in_piece) {
-      const auto box = x.rational ? std::array<RationalInterval, 3>{RationalInterval{x.rational->x, x.rational->x},
-                                                                    RationalInterval{x.rational->y, x.rational->y},
-                                                                    RationalInterval{x.rational->z, x.rational->z}}
-                                  : x.algebraic->enclosure(31);
-      for (int axis = 0; axis < 3; ++axis) {
-        if (!lo[axis] || box[axis].lower < *lo[axis]) lo[axis] = box[axis].lower;
-        if (!hi[axis] || box[axis].upper > *hi[axis]) hi[axis] = box[axis].upper;
+    surfaces[it->second].patches.push_back(patches.size());
+    patches.push_back({slot, s, &patch, std::move(region), pieces});
+  }
+
+  // Some patch of each surface and the extra regions meet in the outer piece of a non-empty piece.
+  bool may_meet(std::initializer_list<const CellSurface*> ss, const Region* extra = nullptr, unsigned mask = ~0u) const {
+    std::vector<const CellPatch*> chosen;
+    std::function<bool(std::size_t, unsigned)> search = [&](std::size_t i, unsigned m) {
+      if (!m) return false;
+      if (i == ss.size()) {
+        if (chosen.size() == 1 && !extra) return true;  // the patch's own test
+        std::vector<const Region*> r;
+        for (const CellPatch* p : chosen) r.push_back(&p->region);
+        if (extra) r.push_back(extra);
+        return meets(m, r);
+      }
+      for (std::size_t p : ss.begin()[i]->patches) {
+        chosen.push_back(&patches[p]);
+        const bool hit = search(i + 1, m & patches[p].pieces);
+        chosen.pop_back();
+        if (hit) return true;
+      }
+      return false;
+    };
+    return search(0, mask & non_empty);
+  }
+  bool meets(unsigned mask, const std::vector<const Region*>& regions) const {
+    for (unsigned p = 0; p < 16; ++p)
+      if ((mask & (1u << p)) && outer_meets(p, regions)) return true;
+    return false;
+  }
+
+  bool in_cell(const Candidate& x) const {
+    auto sign_of = [&](const Quadric& q) { return x.sign(q); };
+    for (std::size_t k = 0; k < 4; ++k)
+      if (locate_in_piece(boundary(k, Side::above), sign_of) == Location::outside &&
+          locate_in_piece(boundary(k, Side::below), sign_of) == Location::outside)
+        return false;
+    return true;
+  }
+  bool on_patch(const Candidate& x, const CellSurface& s) const {
+    auto sign_of = [&](const Quadric& q) { return x.sign(q); };
+    return std::any_of(s.patches.begin(), s.patches.end(),
+                       [&](std::size_t p) { return patch_contains(*patches[p].patch, sign_of); });
+  }
+  void add_vertex(const Candidate& x) {
+    if (std::none_of(vertices.begin(), vertices.end(), [&](const Candidate& y) { return same_point(x, y); }))
+      vertices.push_back(x);
+  }
+
+  // V0: the corners of the faces lying in C (four strip planes meet only there).
+  void corner_vertices() {
+    for (std::size_t k = 0; k < 4; ++k)
+      for (const Vec3q& v : boundary(k, Side::above).vertices)
+        if (in_cell(rational_candidate(v))) add_vertex(rational_candidate(v));
+  }
+
+  // V1, V2: a face edge (strips + and −) or a generator ray (strip and cone of one side) of one face
+  // meeting a patch of another face's surface, the line not on that surface (then finitely many points).
+  void line_vertices() {
+    for (std::size_t k = 0; k < 4; ++k) {
+      const PieceBoundary& above = boundary(k, Side::above);
+      for (std::size_t curve = 0; curve < above.curves.size(); ++curve) {
+        std::vector<std::pair<const BoundaryCurve*, Region>> sides;  // the curve on each side that may meet C
+        for (Side s : {Side::above, Side::below}) {
+          const BoundaryCurve& cv = boundary(k, s).curves[curve];
+          Region r = curve_region(cv);
+          if (meeting(curve % 3 == 0 ? ~0u : patterns_with(k, s), {&r})) sides.emplace_back(&cv, std::move(r));
+          if (curve % 3 == 0) break;  // a face edge is the same segment on both sides
+        }
+        for (const CellSurface& t : surfaces) {
+          if (t.slot == k) continue;
+          if (std::none_of(sides.begin(), sides.end(), [&](const auto& sr) { return may_meet({&t}, &sr.second); }))
+            continue;
+          std::vector<AlgebraicPoint> points;
+          try {
+            if (curve % 3 == 0) {
+              const std::size_t j = curve / 3, n = above.vertices.size();
+              points = intersect(t.surface.q, above.vertices[j], above.vertices[(j + 1) % n] - above.vertices[j]);
+            } else {
+              points = intersect(above.curves[curve].surfaces[0], above.curves[curve].surfaces[1], t.surface.q);
+            }
+          } catch (const PositiveDimensional&) {
+            continue;  // the line lies on the surface: its points there are not isolated
+          }
+          for (AlgebraicPoint& a : points) {
+            const Candidate x = algebraic_candidate(std::move(a));
+            auto sign_of = [&](const Quadric& q) { return x.sign(q); };
+            if (std::any_of(sides.begin(), sides.end(), [&](const auto& sr) { return curve_contains(*sr.first, sign_of); }) &&
+                on_patch(x, t) && in_cell(x))
+              add_vertex(x);
+          }
+        }
       }
     }
   }
-  for (const Candidate& x : vertices) {
+
+  // V3: three surfaces of three faces meeting in finitely many points, on a patch of each.
+  void triple_vertices() {
+    const std::size_t n = surfaces.size();
+    for (std::size_t a = 0; a < n; ++a)
+      for (std::size_t b = a + 1; b < n; ++b) {
+        const CellSurface &sa = surfaces[a], &sb = surfaces[b];
+        if (sa.slot == sb.slot || faces.structural_pair(sa.surface, sb.surface) || !may_meet({&sa, &sb})) continue;
+        for (std::size_t c = b + 1; c < n; ++c) {
+          const CellSurface& sc = surfaces[c];
+          if (sc.slot == sa.slot || sc.slot == sb.slot) continue;
+          if (faces.structural_pair(sa.surface, sc.surface) || faces.structural_pair(sb.surface, sc.surface)) continue;
+          if (faces.common_apex3(sa.surface, sb.surface, sc.surface)) continue;  // only the apex, a V0 point
+          if (!may_meet({&sa, &sb, &sc})) continue;
+          std::vector<AlgebraicPoint> points;
+          try {
+            points = intersect(sa.surface.q, sb.surface.q, sc.surface.q);
+          } catch (const PositiveDimensional&) {
+            ++positive_dimensional;
+            continue;
+          }
+          for (AlgebraicPoint& p : points) {
+            const Candidate x = algebraic_candidate(std::move(p));
+            if (on_patch(x, sa) && on_patch(x, sb) && on_patch(x, sc) && in_cell(x)) add_vertex(x);
+          }
+        }
+      }
+  }
+  std::size_t positive_dimensional = 0;
+
+  // The critical points in C of c·x on the curves of two surfaces of two faces (a box extreme that is
+  // not a vertex is one, papers §6.5); false when a system is positive-dimensional. Pairs meeting in
+  // lines only (two plane pairs, a shared apex, a shared face edge or plane) are skipped: c·x is linear
+  // on a line, so its extremes there are vertices.
+  bool critical_extremes(const Vec3q& c) {
+    const std::size_t n = surfaces.size();
+    for (std::size_t a = 0; a < n; ++a)
+      for (std::size_t b = a + 1; b < n; ++b) {
+        const CellSurface &sa = surfaces[a], &sb = surfaces[b];
+        if (sa.slot == sb.slot) continue;
+        const bool planes = sa.surface.q.is_affine() || sb.surface.q.is_affine() ||
+                            (patches[sa.patches[0]].patch->kind == PatchKind::edge_strip &&
+                             patches[sb.patches[0]].patch->kind == PatchKind::edge_strip);
+        if (planes || faces.structural_pair(sa.surface, sb.surface) || faces.common_apex(sa.surface, sb.surface) ||
+            !may_meet({&sa, &sb}) || share_component(sa.surface.q, sb.surface.q))
+          continue;
+        try {
+          for (AlgebraicPoint& p : critical_points(c, sa.surface.q, sb.surface.q)) {
+            const Candidate x = algebraic_candidate(std::move(p));
+            if (in_cell(x)) extremes.push_back(x);
+          }
+        } catch (const PositiveDimensional&) {
+          return false;
+        }
+      }
+    return true;
+  }
+};
+
+}  // namespace
+
+CellGeometry AlgebraicPieceDecider::focus_cell_geometry(const Combo& combo,
+                                                        const std::array<PieceStatus, 16>& pieces) const {
+  CellWork work(*impl_, combo, pieces);
+  CellGeometry out;
+  if (!work.non_empty) return out;
+  work.corner_vertices();
+  work.line_vertices();
+  work.triple_vertices();
+  std::array<std::optional<Rational>, 3> lo, hi;  // outward 31-digit bounds of the extremes
+  auto widen = [&](int k, const Rational& l, const Rational& h) {
+    if (!lo[k] || l < *lo[k]) lo[k] = l;
+    if (!hi[k] || h > *hi[k]) hi[k] = h;
+  };
+  auto enclose = [&](const Candidate& x, int k) {
+    if (x.rational) {
+      const Rational& v = k == 0 ? x.rational->x : k == 1 ? x.rational->y : x.rational->z;
+      widen(k, v, v);
+    } else {
+      const auto box = x.algebraic->enclosure(31);
+      widen(k, box[k].lower, box[k].upper);
+    }
+  };
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t before = work.extremes.size();
+    out.box_tight[k] = work.critical_extremes(axis(k));
+    if (!out.box_tight[k]) {
+      // A curve level along the axis: certified outer bounds from the 64-facet outer pieces instead.
+      work.extremes.resize(before);
+      for (unsigned p = 0; p < 16; ++p) {
+        if (!(work.non_empty & (1u << p))) continue;
+        std::vector<HalfSpace> rows;
+        for (const PieceFace& f : work.pattern_piece(p)) {
+          const auto& h = impl_->outer.back().volume(f.face, f.side).halfspaces;
+          rows.insert(rows.end(), h.begin(), h.end());
+        }
+        FacetedVolume v;
+        v.halfspaces = rows;
+        const Vec3q x = solve_piece({&v}).point;
+        const Rational at = k == 0 ? x.x : k == 1 ? x.y : x.z;
+        widen(k, outer_bound(axis(k), rows, at, work.frame), -outer_bound(-1 * axis(k), rows, -at, work.frame));
+      }
+    }
+    for (const Candidate& x : work.vertices) enclose(x, k);
+    for (std::size_t i = before; i < work.extremes.size(); ++i) enclose(work.extremes[i], k);
+  }
+  for (const Candidate& x : work.vertices) {
     if (x.rational) {
       AlgebraicPointData d;
       const Vec3q& r = *x.rational;
@@ -1080,10 +1295,10 @@ CellGeometry AlgebraicPieceDecider::Impl::focus_cell_geometry(const Combo& combo
       out.vertices.push_back(x.algebraic->data());
     }
   }
-  for (int axis = 0; axis < 3; ++axis)
-    if (lo[axis]) {
-      out.box_min[axis] = rounded(*lo[axis], 30, false);
-      out.box_max[axis] = rounded(*hi[axis], 30, true);
+  for (int k = 0; k < 3; ++k)
+    if (lo[k]) {
+      out.box_min[k] = rounded(*lo[k], 30, false);
+      out.box_max[k] = rounded(*hi[k], 30, true);
     }
   return out;
 }
@@ -1093,8 +1308,5 @@ AlgebraicPieceDecider::AlgebraicPieceDecider(const Polyhedron& polyhedron, const
 AlgebraicPieceDecider::~AlgebraicPieceDecider() = default;
 
 PieceDecision AlgebraicPieceDecider::decide(const std::vector<PieceFace>& piece) const { return impl_->decide(piece); }
-CellGeometry AlgebraicPieceDecider::focus_cell_geometry(const Combo& combo) const {
-  return impl_->focus_cell_geometry(combo);
-}
 
 }  // namespace regrasp

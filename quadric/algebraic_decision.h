@@ -8,6 +8,7 @@
 #include "core/combos.h"
 #include "quadric/piece_decision.h"
 
+#include <array>
 #include <memory>
 
 namespace regrasp {
@@ -17,9 +18,10 @@ class AlgebraicPieceDecider {
   AlgebraicPieceDecider(const Polyhedron& polyhedron, const Rational& mu);
   ~AlgebraicPieceDecider();
   PieceDecision decide(const std::vector<PieceFace>& piece) const;
-  // The vertices (points where three boundary patches of the cell meet) and bounding box of the
-  // focus cell of `combo`.
-  CellGeometry focus_cell_geometry(const Combo& combo) const;
+  // The vertices and bounding box of the focus cell of `combo` (papers/exact-method.md §6.5), given the
+  // exact status of each of its 16 pieces (pattern bit k set: combo[k] below), as PieceDecider decides
+  // them; the non-empty ones only prune. Empty geometry when every piece is empty.
+  CellGeometry focus_cell_geometry(const Combo& combo, const std::array<PieceStatus, 16>& pieces) const;
 
   struct Impl;
 

@@ -24,11 +24,14 @@ struct AlgebraicPointData {
   friend bool operator==(const AlgebraicPointData&, const AlgebraicPointData&) = default;
 };
 
-// The exact shape of a focus cell (--geometry): the points where three boundary patches of the cell
-// meet, and its axis-aligned bounding box as 30-decimal bounds rounded outwards (a true enclosure).
+// The exact shape of a focus cell (--geometry): its vertices (isolated points where patches of three
+// boundary surfaces of the cell meet, papers/exact-method.md §6.5), and its axis-aligned bounding box as
+// 30-decimal bounds rounded outwards (a true enclosure). box_tight[k]: axis k's bounds are the exact
+// extremes rounded outwards (within 10^-30); otherwise certified outer bounds from faceted pieces.
 struct CellGeometry {
   std::vector<AlgebraicPointData> vertices;
   std::array<std::string, 3> box_min, box_max;
+  std::array<bool, 3> box_tight{};
   friend bool operator==(const CellGeometry&, const CellGeometry&) = default;
 };
 

@@ -1,6 +1,6 @@
 // AlgebraicPieceDecider (the complete algebraic path, papers/exact-method.md §6) on the 16 pieces of the
-// first combos of small bundled objects at mu = 1/5, and the exact geometry of one cell: CPU time per
-// piece, with the share of interior / touching / empty pieces as counters.
+// first combos of small bundled objects at mu = 1/5: CPU time per piece, with the share of interior /
+// touching / empty pieces as counters. (Cell geometry: bench_cell_geometry.)
 #include "core/combos.h"
 #include "core/read_polyhedron.h"
 #include "quadric/algebraic_decision.h"
@@ -48,20 +48,6 @@ void BM_AlgebraicPiece(benchmark::State& state) {
   state.SetLabel(objects[state.range(0)]);
 }
 BENCHMARK(BM_AlgebraicPiece)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Iterations(1);
-
-void BM_CellGeometry(benchmark::State& state) {
-  const Rational mu(1, 5);
-  const Polyhedron p = object(static_cast<int>(state.range(0)));
-  const std::vector<Combo> combos = enumerate_combos(face_normals(p), mu);
-  if (combos.empty()) {
-    state.SkipWithError("no combos");
-    return;
-  }
-  const AlgebraicPieceDecider decider(p, mu);
-  for (auto _ : state) benchmark::DoNotOptimize(decider.focus_cell_geometry(combos.front()));
-  state.SetLabel(objects[state.range(0)]);
-}
-BENCHMARK(BM_CellGeometry)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 

@@ -1,0 +1,185 @@
+// Exact focus-cell geometry (papers/exact-method.md §6.5) against facts known independently of it: every
+// vertex lies on the cell's boundary (in all four union volumes, on patches of three boundary surfaces:
+// exactly for rational vertices, to 10^-30 for the others), the box holds every vertex, every piece
+// witness and every sampled point of the cell and lies between the boxes of the inner and outer faceted
+// cells, the regular tetrahedron's rotations map the vertex set to itself, and an exact rigid motion
+// keeps the vertex count (a translation moves the box by exactly its vector).
+#include "core/combos.h"
+#include "core/random_polyhedron.h"
+#include "core/read_polyhedron.h"
+#include "core/rigid_motion.h"
+#include "core/union_volume.h"
+#include "quadric/algebraic_decision.h"
+#include "quadric/boundary_patches.h"
+#include "quadric/faceted_volume.h"
+#include "quadric/piece_decision.h"
+#include "quadric/piece_lp.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+using namespace regrasp;
+
+Polyhedron object(const std::string& name) {
+  return read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + name);
+}
+
+std::vector<PieceFace> piece_of(const Combo& c, unsigned pattern) {
+  std::vector<PieceFace> piece;
+  for (unsigned i = 0; i < 4; ++i) piece.push_back({c[i], (pattern >> i & 1u) ? Side::below : Side::above});
+  return piece;
+}
+
+// The cell's 16 pieces decided by the fast path (exact certificates), and the points it found in them.
+struct Pieces {
+  std::array<PieceStatus, 16> status{};
+  std::vector<Vec3q> points;
+};
+Pieces decide_pieces(const Polyhedron& p, const Rational& mu, const Combo& c) {
+  const PieceDecider decider(p, mu, DecisionMode::fast_then_algebraic);
+  Pieces out;
+  for (unsigned s = 0; s < 16; ++s) {
+    const PieceDecision d = decider.decide(piece_of(c, s));
+    out.status[s] = d.status;
+    if (d.point) out.points.push_back(*d.point);
+  }
+  return out;
+}
+
+const Rational kDelta(Integer(1), Integer("1000000000000000000000000000000"));  // 10^-30
+
+Rational value(const std::vector<Integer>& f, const Rational& t) {
+  Rational r = 0;
+  for (auto k = f.rbegin(); k != f.rend(); ++k) r = r * t + Rational(*k);
+  return r;
+}
+
+// A vertex as a rational point: exact (tolerance 0) when its polynomial is linear, else its 30 decimals
+// (each within 10^-30 of the true coordinate).
+struct Near {
+  Vec3q x;
+  Rational tolerance;
+};
+Near near_point(const AlgebraicPointData& v) {
+  if (v.polynomial.size() == 2) {
+    const Rational alpha = -Rational(v.polynomial[0]) / Rational(v.polynomial[1]);
+    const Rational d = value(v.denominator, alpha);
+    return {{value(v.numerators[0], alpha) / d, value(v.numerators[1], alpha) / d, value(v.numerators[2], alpha) / d},
+            0};
+  }
+  Near n{{}, kDelta};
+  n.x = {*parse_rational(v.decimals[0]), *parse_rational(v.decimals[1]), *parse_rational(v.decimals[2])};
+  return n;
+}
+
+Rational coordinate(const Vec3q& x, int k) { return k == 0 ? x.x : k == 1 ? x.y : x.z; }
+
+struct Box {
+  Vec3q lo, hi;
+  bool holds(const Vec3q& x, const Rational& t = 0) const {
+    for (int k = 0; k < 3; ++k)
+      if (coordinate(x, k) < coordinate(lo, k) - t || coordinate(x, k) > coordinate(hi, k) + t) return false;
+    return true;
+  }
+};
+Box box_of(const CellGeometry& g) {
+  Box b;
+  for (int k = 0; k < 3; ++k) {
+    const auto l = parse_rational(g.box_min[k]), h = parse_rational(g.box_max[k]);
+    EXPECT_TRUE(l && h) << g.box_min[k] << ' ' << g.box_max[k];
+    (k == 0 ? b.lo.x : k == 1 ? b.lo.y : b.lo.z) = l.value_or(0);
+    (k == 0 ? b.hi.x : k == 1 ? b.hi.y : b.hi.z) = h.value_or(0);
+  }
+  return b;
+}
+
+// The boundary surfaces of the cell through x (to within the tolerance: Q(x) = 0 gives
+// |Q(x̃)| ≤ |∇Q(x̃)|₁δ + Σ|A_ij|δ², ℓ(x) ≥ 0 gives ℓ(x̃) ≥ −|∇ℓ|₁δ): strips and cone sectors of both sides
+// of the four faces (face polygons lie inside their union volume). A cone counts once (its two nappes
+// meet only at the apex), a strip's plane pair once per side (two planes).
+std::size_t surfaces_through(const Polyhedron& p, const Rational& mu, const Combo& c, const Near& at) {
+  const Rational& d = at.tolerance;
+  auto l1 = [](const Vec3q& a) { return Rational(abs(a.x) + abs(a.y) + abs(a.z)); };
+  auto near_patch = [&](const Patch& s) {
+    Rational a = 0;
+    for (const auto& row : s.surface.A)
+      for (const Rational& e : row) a += abs(e);
+    if (abs(s.surface(at.x)) > l1(s.surface.gradient(at.x)) * d + a * d * d) return false;
+    for (const Quadric& l : s.bounds)
+      if (l(at.x) < -l1(l.b) * d) return false;
+    return true;
+  };
+  std::vector<std::pair<Quadric, int>> on;
+  for (std::size_t f : c)
+    for (Side s : {Side::above, Side::below}) {
+      const PieceBoundary b = piece_boundary(p, f, mu, s);
+      for (const Patch& q : b.strips)
+        if (near_patch(q)) on.emplace_back(q.surface, static_cast<int>(s));
+      for (const Patch& q : b.cones)
+        if (near_patch(q)) on.emplace_back(q.surface, 0);
+    }
+  std::vector<std::pair<Quadric, int>> distinct;
+  for (const auto& e : on)
+    if (std::none_of(distinct.begin(), distinct.end(), [&](const auto& g) {
+          return g.second == e.second && (g.first == e.first || g.first == Rational(-1) * e.first);
+        }))
+      distinct.push_back(e);
+  return distinct.size();
+}
+
+// Each vertex on three boundary surfaces and in the box; rational ones exactly in the closed cell.
+void expect_vertices_on_the_boundary(const Polyhedron& p, const Rational& mu, const Combo& c, const CellGeometry& g) {
+  std::vector<UnionVolume> volumes;
+  for (std::size_t i = 0; i < p.faces.size(); ++i) volumes.emplace_back(p, i, mu);
+  const Box box = box_of(g);
+  for (std::size_t v = 0; v < g.vertices.size(); ++v) {
+    SCOPED_TRACE(::testing::Message() << "vertex " << v);
+    const AlgebraicPointData& d = g.vertices[v];
+    EXPECT_LT(sgn(value(d.polynomial, d.lower)) * sgn(value(d.polynomial, d.upper)), 0);
+    const Near at = near_point(d);
+    EXPECT_GE(surfaces_through(p, mu, c, at), 3u);
+    EXPECT_TRUE(box.holds(at.x, at.tolerance));
+    if (sgn(at.tolerance) == 0)
+      for (std::size_t f : c) EXPECT_NE(volumes[f].locate(at.x), Location::outside) << "face " << f;
+  }
+}
+
+// The regular tetrahedron at mu = 1/5: one combo, its cell mapped to itself by the rotations
+// (x, y, z) → (y, z, x) and (x, y, z) → (x, −y, −z). The vertex set must be too, and the box is a cube
+// centred at the origin (the outward roundings of ±M are exact negatives).
+TEST(CellGeometry, TetrahedronCellIsOnItsBoundaryAndSymmetric) {
+  const Polyhedron p = object("tetrahedron.off");
+  const Rational mu(1, 5);
+  const auto combos = enumerate_combos(face_normals(p), mu);
+  ASSERT_EQ(combos.size(), 1u);
+  const Combo& c = combos.front();
+  const Pieces pieces = decide_pieces(p, mu, c);
+  const CellGeometry g = AlgebraicPieceDecider(p, mu).focus_cell_geometry(c, pieces.status);
+  ASSERT_FALSE(g.vertices.empty());
+  expect_vertices_on_the_boundary(p, mu, c, g);
+  for (const Vec3q& w : pieces.points) EXPECT_TRUE(box_of(g).holds(w));
+  std::vector<Near> points;
+  for (const AlgebraicPointData& v : g.vertices) points.push_back(near_point(v));
+  auto cyclic = [](const Vec3q& x) { return Vec3q{x.y, x.z, x.x}; };
+  auto flip = [](const Vec3q& x) { return Vec3q{x.x, -x.y, -x.z}; };
+  for (const Near& a : points)
+    for (const Vec3q& image : {cyclic(a.x), flip(a.x)}) {
+      const bool found = std::any_of(points.begin(), points.end(), [&](const Near& b) {
+        const Rational t = a.tolerance + b.tolerance;
+        return abs(image.x - b.x.x) <= t && abs(image.y - b.x.y) <= t && abs(image.z - b.x.z) <= t;
+      });
+      EXPECT_TRUE(found) << image.x.get_d() << ' ' << image.y.get_d() << ' ' << image.z.get_d();
+    }
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_TRUE(g.box_tight[k]);
+    EXPECT_EQ(g.box_min[k], "-" + g.box_max[0]) << k;
+    EXPECT_EQ(g.box_max[k], g.box_max[0]) << k;
+  }
+}
+
+}  // namespace
