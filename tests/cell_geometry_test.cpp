@@ -182,4 +182,80 @@ TEST(CellGeometry, TetrahedronCellIsOnItsBoundaryAndSymmetric) {
   }
 }
 
+// The box of a cell against its faceted approximations (papers/faceted.md): every inner faceted piece lies
+// in the cell, so none reaches beyond the box; the outer faceted cell holds the cell, so it reaches every
+// face of the box (to the 10^-30 rounding). Exact LPs.
+void expect_box_between_faceted_cells(const Polyhedron& p, const Rational& mu, const Combo& c, const CellGeometry& g) {
+  const Box box = box_of(g);
+  const FacetedUnionVolumes inner(p, mu, 64, PyramidKind::inner), outer(p, mu, 8, PyramidKind::outer);
+  auto meets = [&](const FacetedUnionVolumes& level, unsigned s, const HalfSpace& h) {
+    FacetedVolume bound;
+    bound.halfspaces = {h};
+    std::vector<const FacetedVolume*> v{&bound};
+    for (const PieceFace& f : piece_of(c, s)) v.push_back(&level.volume(f.face, f.side));
+    return solve_piece(v).status != PieceStatus::empty;
+  };
+  const Rational tiny(Integer(1), Integer("10000000000000000000000000000000000000000"));  // 10^-40
+  for (int k = 0; k < 3; ++k) {
+    SCOPED_TRACE(::testing::Message() << "axis " << k);
+    Vec3q e{};
+    (k == 0 ? e.x : k == 1 ? e.y : e.z) = 1;
+    const Rational lo = coordinate(box.lo, k), hi = coordinate(box.hi, k);
+    bool outer_hi = false, outer_lo = false;
+    for (unsigned s = 0; s < 16; ++s) {
+      EXPECT_FALSE(meets(inner, s, HalfSpace{e, hi + tiny})) << "pattern " << s;
+      EXPECT_FALSE(meets(inner, s, HalfSpace{-1 * e, -(lo - tiny)})) << "pattern " << s;
+      outer_hi = outer_hi || meets(outer, s, HalfSpace{e, hi - kDelta});
+      outer_lo = outer_lo || meets(outer, s, HalfSpace{-1 * e, -(lo + kDelta)});
+    }
+    EXPECT_TRUE(outer_hi);
+    EXPECT_TRUE(outer_lo);
+  }
+}
+
+TEST(CellGeometry, TetrahedronBoxLiesBetweenTheInnerAndOuterFacetedCells) {
+  const Polyhedron p = object("tetrahedron.off");
+  const Rational mu(1, 5);
+  const Combo c = enumerate_combos(face_normals(p), mu).front();
+  const CellGeometry g = AlgebraicPieceDecider(p, mu).focus_cell_geometry(c, decide_pieces(p, mu, c).status);
+  expect_box_between_faceted_cells(p, mu, c, g);
+}
+
+// An exact rotation and translation of the object maps its cell and the cell's vertices onto those of the
+// moved object: the vertex count is unchanged, the vertices still lie on the boundary, and the box lies
+// between the moved faceted cells; a translation alone moves the box by exactly its vector.
+TEST(CellGeometry, RigidMotionKeepsTheVertexCount) {
+  const Polyhedron p = object("tetrahedron.off");
+  const Rational mu(1, 5);
+  const Combo c = enumerate_combos(face_normals(p), mu).front();
+  const CellGeometry g = AlgebraicPieceDecider(p, mu).focus_cell_geometry(c, decide_pieces(p, mu, c).status);
+  const Vec3q t{Rational(1, 2), Rational(-3, 4), Rational(2)};
+  RigidMotion rotation;
+  rotation.rotation = quaternion_rotation(1, 2, 3, 4);
+  rotation.translation = t;
+  RigidMotion translation;
+  translation.translation = t;
+  for (const RigidMotion& motion : {rotation, translation}) {
+    const bool rotated = motion.rotation != translation.rotation;
+    SCOPED_TRACE(rotated ? "rotation and translation" : "translation");
+    const Polyhedron q = moved(p, motion);
+    const auto combos = enumerate_combos(face_normals(q), mu);
+    ASSERT_EQ(combos.size(), 1u);
+    const Combo& d = combos.front();
+    const CellGeometry h = AlgebraicPieceDecider(q, mu).focus_cell_geometry(d, decide_pieces(q, mu, d).status);
+    EXPECT_EQ(h.vertices.size(), g.vertices.size());
+    expect_vertices_on_the_boundary(q, mu, d, h);
+    if (rotated) {
+      expect_box_between_faceted_cells(q, mu, d, h);
+      continue;
+    }
+    const Box a = box_of(g), b = box_of(h);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_TRUE(h.box_tight[k]);
+      EXPECT_LE(abs(coordinate(b.lo, k) - coordinate(a.lo, k) - coordinate(t, k)), 2 * kDelta) << k;
+      EXPECT_LE(abs(coordinate(b.hi, k) - coordinate(a.hi, k) - coordinate(t, k)), 2 * kDelta) << k;
+    }
+  }
+}
+
 }  // namespace

@@ -92,6 +92,41 @@ TEST(ExactCommand, CertificatesPassTheChecker) {
   std::filesystem::remove_all(dir);
 }
 
+// With --geometry every non-empty cell carries vertices and a box, which the independent checker verifies
+// (every vertex exactly in the closed cell, vertices and witness inside the box); the regular
+// tetrahedron's cell has its four corners among its vertices and a box symmetric about the origin.
+TEST(ExactCommand, GeometryPassesTheChecker) {
+  const auto dir = scratch_directory("exact-geometry");
+  for (const char* name : {"tetrahedron.off", "octahedron.off"}) {
+    SCOPED_TRACE(name);
+    const std::string object = source_path(std::string("data/objects/") + name), out = (dir / "g.json").string();
+    CommandResult r = run_regrasp("graph '" + object + "' --method exact --geometry --quiet -o '" + out + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json g = nlohmann::json::parse(read_text_file(out));
+    ASSERT_FALSE(g["cells"].empty());
+    for (const auto& cell : g["cells"]) {
+      ASSERT_TRUE(cell.contains("geometry")) << cell.dump();
+      EXPECT_GE(cell["geometry"]["vertices"].size(), 4u);
+    }
+    if (std::string(name) == "tetrahedron.off") {
+      const auto& geometry = g["cells"][0]["geometry"];
+      std::size_t corners = 0;
+      for (const auto& v : geometry["vertices"]) {
+        const auto& d = v["decimals"];
+        bool corner = true;
+        for (int k = 0; k < 3; ++k)
+          corner = corner && (d[k] == "1.000000000000000000000000000000" || d[k] == "-1.000000000000000000000000000000");
+        corners += corner;
+      }
+      EXPECT_EQ(corners, 4u);
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(geometry["box_min"][k], "-" + geometry["box_max"][k].get<std::string>());
+    }
+    CommandResult check = run_regrasp("check '" + object + "' '" + out + "'");
+    EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(ExactCommand, ExactOptionsNeedTheExactMethod) {
   const auto dir = scratch_directory("exact-command");
   const std::string out = (dir / "g.json").string();
