@@ -1136,16 +1136,22 @@ struct CellWork {
     for (std::size_t k = 0; k < 4; ++k) {
       const PieceBoundary& above = boundary(k, Side::above);
       for (std::size_t curve = 0; curve < above.curves.size(); ++curve) {
-        std::vector<std::pair<const BoundaryCurve*, Region>> sides;  // the curve on each side that may meet C
+        struct OnSide {
+          const BoundaryCurve* curve;
+          Region region;
+          unsigned pieces;  // the pieces holding it
+        };
+        std::vector<OnSide> sides;  // the curve on each side that may meet C
         for (Side s : {Side::above, Side::below}) {
           const BoundaryCurve& cv = boundary(k, s).curves[curve];
           Region r = curve_region(cv);
-          if (meeting(curve % 3 == 0 ? ~0u : patterns_with(k, s), {&r})) sides.emplace_back(&cv, std::move(r));
+          const unsigned pieces = curve % 3 == 0 ? ~0u : patterns_with(k, s);
+          if (meeting(pieces, {&r})) sides.push_back({&cv, std::move(r), pieces});
           if (curve % 3 == 0) break;  // a face edge is the same segment on both sides
         }
         for (const CellSurface& t : surfaces) {
           if (t.slot == k) continue;
-          if (std::none_of(sides.begin(), sides.end(), [&](const auto& sr) { return may_meet({&t}, &sr.second); }))
+          if (std::none_of(sides.begin(), sides.end(), [&](const OnSide& o) { return may_meet({&t}, &o.region, o.pieces); }))
             continue;
           std::vector<AlgebraicPoint> points;
           try {
@@ -1161,7 +1167,7 @@ struct CellWork {
           for (AlgebraicPoint& a : points) {
             const Candidate x = algebraic_candidate(std::move(a));
             auto sign_of = [&](const Quadric& q) { return x.sign(q); };
-            if (std::any_of(sides.begin(), sides.end(), [&](const auto& sr) { return curve_contains(*sr.first, sign_of); }) &&
+            if (std::any_of(sides.begin(), sides.end(), [&](const OnSide& o) { return curve_contains(*o.curve, sign_of); }) &&
                 on_patch(x, t) && in_cell(x))
               add_vertex(x);
           }
