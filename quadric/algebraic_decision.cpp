@@ -1063,15 +1063,11 @@ struct CellWork {
     const unsigned pieces = meeting(patterns_with(slot, s), {&region});
     if (!pieces) return;
     const Quadric q = normalised(patch.surface);
-    std::ostringstream key;
-    key << slot << ':';
-    for (const auto& row : q.A)
-      for (const Rational& a : row) key << a << ',';
-    key << q.b.x << ',' << q.b.y << ',' << q.b.z << ',' << q.c;
-    auto it = index.find(key.str());
+    const std::string key = std::to_string(slot) + ":" + quadric_key(q);
+    auto it = index.find(key);
     if (it == index.end()) {
-      it = index.emplace(key.str(), surfaces.size()).first;
-      surfaces.push_back({Surface{q, combo[slot], {}}, slot, {}});
+      it = index.emplace(key, surfaces.size()).first;
+      surfaces.push_back({Surface{q, quadric_key(q), combo[slot], {}}, slot, {}});
     }
     surfaces[it->second].patches.push_back(patches.size());
     patches.push_back({slot, s, &patch, std::move(region), pieces});
