@@ -11,6 +11,7 @@
 #include "quadric/faceted_volume.h"
 #include "quadric/halfspace_filter.h"
 #include "quadric/lp_frame.h"
+#include "quadric/tangent_line.h"
 
 #include <tbb/enumerable_thread_specific.h>
 
@@ -334,6 +335,10 @@ struct PieceWork {
   std::vector<Candidate> in_piece;            // candidates found in S
   std::map<std::pair<std::size_t, std::size_t>, bool> pair_meets;  // may_meet_pair's answers
   SystemCache& cache;                          // this thread's solved systems
+  // Pairs of surfaces (indices) whose C4 system refused: tangent along a line or not (papers §4.1).
+  std::map<std::pair<std::size_t, std::size_t>, std::optional<TangentLine>> tangent_pairs;
+  std::vector<Candidate> stratum_points;      // points of S on such lines, into in_piece with the next direction
+  std::string refusal;                        // why the last direction was refused
 
   PieceWork(const AlgebraicPieceDecider::Impl& i, const std::vector<PieceFace>& piece)
       : impl(i), cache(i.caches.local()) {
@@ -619,19 +624,102 @@ struct PieceWork {
         if (const auto v = common_apex(sa, sb)) {
           // lines through v: no critical point of c unless c is orthogonal to one (G5)
           const auto [u, w] = orthogonal_basis(c);
-          if (!no_common_zero(sa.q, sb.q, *v, u, w)) return false;
+          if (!no_common_zero(sa.q, sb.q, *v, u, w)) return refuse(sa, sb, "a common line through their apex is level");
           continue;
         }
-        try {
-          const std::string key = "C" + to_string(c.x) + "," + to_string(c.y) + "," + to_string(c.z) + ";" + sa.key +
-                                  ";" + sb.key;
-          for (AlgebraicPoint& x : cache.points(key, [&] { return critical_points(c, sa.q, sb.q); }))
-            consider(algebraic_candidate(std::move(x)));
-        } catch (const PositiveDimensional&) {
-          return false;
+        const auto known = tangent_pairs.find({a, b});
+        const TangentLine* line = known != tangent_pairs.end() && known->second ? &*known->second : nullptr;
+        if (!line) {
+          try {
+            const std::string key = "C" + to_string(c.x) + "," + to_string(c.y) + "," + to_string(c.z) + ";" +
+                                    sa.key + ";" + sb.key;
+            for (AlgebraicPoint& x : cache.points(key, [&] { return critical_points(c, sa.q, sb.q); }))
+              consider(algebraic_candidate(std::move(x)));
+            continue;
+          } catch (const PositiveDimensional&) {
+            line = tangent_pair(a, b);
+            if (!line) return refuse(sa, sb, "their critical system is positive-dimensional");
+          }
         }
+        if (!residual_candidates(c, *line, line->residual == 0 ? sa.q : sb.q))
+          return refuse(sa, sb, "they are tangent along a line and c is critical on a whole curve of the rest");
       }
+    in_piece.insert(in_piece.end(), stratum_points.begin(), stratum_points.end());
+    stratum_points.clear();
     return true;
+  }
+
+  bool refuse(const Surface& a, const Surface& b, const std::string& why) {
+    refusal = "surfaces of faces " + std::to_string(a.face) + " and " + std::to_string(b.face) + ": " + why;
+    return false;
+  }
+
+  // Surfaces a, b tangent along a line L (papers/exact-method.md §4.1): found once per pair; then the
+  // direction-free candidates, L's stratum and the points of T ∩ Π on the residual surface, are kept in
+  // stratum_points (a refused direction does not lose them).
+  const TangentLine* tangent_pair(std::size_t a, std::size_t b) {
+    auto [it, fresh] = tangent_pairs.try_emplace({a, b});
+    if (!fresh) return it->second ? &*it->second : nullptr;
+    std::vector<Vec3q> apexes;
+    for (const PieceBoundary* f : bounds)
+      if (f->face == surfaces[a].face || f->face == surfaces[b].face)
+        apexes.insert(apexes.end(), f->vertices.begin(), f->vertices.end());
+    it->second = tangent_line(surfaces[a].q, surfaces[b].q, apexes);
+    if (!it->second) return nullptr;
+    const TangentLine& t = *it->second;
+    std::vector<Candidate> found;
+    found.swap(in_piece);  // consider() collects the stratum's points apart from the direction's
+    line_stratum(t.point, t.direction);
+    if (t.residual_plane)
+      if (const auto m = plane_intersection(t.tangent_plane, *t.residual_plane)) {
+        const BoundaryCurve whole{CurveKind::face_edge, 0, 0, {}, {}};
+        if (!line_meets(surfaces[t.residual == 0 ? a : b].q, m->first, m->second, whole))
+          line_stratum(m->first, m->second);  // that line lies on both surfaces: a stratum too
+      }
+    stratum_points.insert(stratum_points.end(), in_piece.begin(), in_piece.end());
+    in_piece.swap(found);
+    return &t;
+  }
+
+  // The points where S ∩ (p + t d) may end, for a line on two surfaces: its crossings with every region
+  // plane of every factor and every surviving surface (a plane or surface holding the line gives none).
+  void line_stratum(const Vec3q& p, const Vec3q& d) {
+    const BoundaryCurve whole{CurveKind::face_edge, 0, 0, {}, {}};  // no bounds: the whole line
+    for (const PieceBoundary* g : bounds)
+      for (const Quadric* l : region_planes(*g)) line_meets(*l, p, d, whole);
+    for (const Surface& s : surfaces) line_meets(s.q, p, d, whole);
+  }
+
+  // The rest of the curve of a tangent pair, {ℓ_Π = 0} ∩ {q_r = 0}: its critical points for c (on it
+  // det(c, ∇q_o, ∇q_r) = ℓ_T det(c, ∇ℓ_Π, ∇q_r)). False when c is critical on a whole curve of it.
+  bool residual_candidates(const Vec3q& c, const TangentLine& t, const Quadric& q_r) {
+    if (!t.residual_plane) return true;
+    try {
+      for (AlgebraicPoint& x : critical_points(c, *t.residual_plane, q_r)) consider(algebraic_candidate(std::move(x)));
+    } catch (const PositiveDimensional&) {
+      return false;
+    }
+    return true;
+  }
+
+  // SPEC §3's certificate from the tangent plane T of a tangent pair: w = ±∇ℓ_T on a factor of one
+  // face, ∓∇ℓ_T on a factor of the other, zero elsewhere. Valid (checked) when T separates the two.
+  std::optional<DualCertificate> tangent_plane_certificate(const std::vector<PieceFace>& piece) const {
+    for (const auto& [pair, line] : tangent_pairs) {
+      if (!line) continue;
+      const Vec3q& g = line->tangent_plane.b;
+      for (std::size_t i = 0; i < piece.size(); ++i)
+        for (std::size_t j = 0; j < piece.size(); ++j) {
+          if (piece[i].face != surfaces[pair.first].face || piece[j].face != surfaces[pair.second].face) continue;
+          for (int sign : {1, -1}) {
+            DualCertificate c{std::vector<Vec3q>(piece.size())};
+            c.w[i] = Rational(sign) * g;
+            c.w[j] = Rational(-sign) * g;
+            if (check_dual_certificate(impl.polyhedron, impl.mu, piece, c) == DualCheck::proves_no_interior) return c;
+          }
+        }
+    }
+    return std::nullopt;
   }
 
   // A rational point strictly inside every factor near the centroid of the points found in S.
@@ -882,7 +970,9 @@ PieceDecision AlgebraicPieceDecider::Impl::decide(const std::vector<PieceFace>& 
     if (used.size() == 1 && work.level_along(c)) break;  // min = max of c over S: S planar
     if (used.size() == 3) break;
   }
-  if (used.empty()) throw std::runtime_error("AlgebraicPieceDecider: no generic direction for " + describe(piece));
+  if (used.empty())
+    throw std::runtime_error("AlgebraicPieceDecider: no generic direction for " + describe(piece) + " (" +
+                             work.refusal + ")");
 
   if (work.in_piece.empty()) {
     out.status = PieceStatus::empty;
@@ -891,6 +981,13 @@ PieceDecision AlgebraicPieceDecider::Impl::decide(const std::vector<PieceFace>& 
   }
   // Non-empty, no interior witness, no rational certificate: a tangency, or the level test.
   out.status = PieceStatus::touching;
+  if (auto c = work.tangent_plane_certificate(piece)) {
+    out.certificate = c;
+    const auto r = std::find_if(work.in_piece.begin(), work.in_piece.end(),
+                                [](const Candidate& x) { return x.rational.has_value(); });
+    set_witness(r != work.in_piece.end() ? *r : work.in_piece.front());
+    return out;
+  }
   for (const Candidate& x : work.in_piece)
     if (auto t = work.tangency_at(x)) {
       set_witness(x);

@@ -1,0 +1,237 @@
+// Surfaces tangent along a whole line (quadric/tangent_line.h) and the pieces such a tangency decides,
+// against answers known by hand: the line, the tangent plane and the residual plane of three configurations,
+// and constructed objects whose piece is touching along a segment, interior or empty when one face is moved
+// by one unit in 10^6 — on the algebraic path alone and behind the fast path, each certificate re-checked
+// by the independent checker; and the exact graph of such an object through `regrasp graph` and `regrasp check`.
+#include "core/combos.h"
+#include "core/convex_hull.h"
+#include "core/geometry_hash.h"
+#include "core/union_volume.h"
+#include "core/write_off.h"
+#include "graph/exact_builder.h"
+#include "graph/graph_check.h"
+#include "quadric/algebraic_points.h"
+#include "quadric/piece_decision.h"
+#include "quadric/tangent_line.h"
+#include "tests/run_command.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace regrasp {
+namespace {
+
+Vec3q vq(long x, long y, long z) { return {Rational(x), Rational(y), Rational(z)}; }
+
+bool parallel(const Vec3q& a, const Vec3q& b) { return cross(a, b) == Vec3q{} && a != Vec3q{} && b != Vec3q{}; }
+
+// SPEC §3's vertex cone |N|²|x − v|² − (1 + mu²)((x − v)·N)² as a Quadric.
+Quadric cone(const Vec3q& v, const Vec3q& N, const Rational& mu) {
+  Mat3q A{};
+  const Rational n[3] = {N.x, N.y, N.z};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) A[i][j] = (i == j ? dot(N, N) : Rational(0)) - (1 + mu * mu) * n[i] * n[j];
+  return centred(A, v);
+}
+
+// Faces z = 0 and z = 4 with internal normals ±z, mu = 3/4: the cones at p = 0 and q = (3, 0, 4) are
+// translated copies, q − p on both (|horizontal| = 3 = mu · 4): tangent along the line pq, and since
+// Q_p − Q_q is affine, {Q_p = Q_q = 0} is that line alone (the rest of the curve lies at infinity).
+TEST(TangentLine, TranslatedConesAlongTheirCommonGenerator) {
+  const Rational mu(3, 4);
+  const Vec3q p = vq(0, 0, 0), q = vq(3, 0, 4);
+  const auto t = tangent_line(cone(p, vq(0, 0, 1), mu), cone(q, vq(0, 0, -1), mu), {p, q});
+  ASSERT_TRUE(t);
+  EXPECT_TRUE(t->point == p || t->point == q);
+  EXPECT_TRUE(parallel(t->direction, vq(3, 0, 4)));
+  EXPECT_TRUE(parallel(t->tangent_plane.b, vq(4, 0, -3)));  // contains the line and the y axis
+  EXPECT_EQ(t->tangent_plane(p), 0);
+  EXPECT_FALSE(t->residual_plane);
+}
+
+// Normals (1, 0, 5) at a = 0 and (1, 0, −5) at b = (0, 0, 10), mu = 1/5: each cone contains the z axis
+// (at angle theta from its axis) and the reflection in z = 5 maps one cone onto the other, so they are
+// tangent along the z axis (tangent plane x = 0) and the rest of their intersection is the conic in z = 5.
+TEST(TangentLine, MirroredConesHaveTheMirrorPlaneAsResidualPlane) {
+  const Rational mu(1, 5);
+  const Vec3q a = vq(0, 0, 0), b = vq(0, 0, 10);
+  const auto t = tangent_line(cone(a, vq(1, 0, 5), mu), cone(b, vq(1, 0, -5), mu), {a, b});
+  ASSERT_TRUE(t);
+  EXPECT_TRUE(parallel(t->direction, vq(0, 0, 1)));
+  EXPECT_TRUE(parallel(t->tangent_plane.b, vq(1, 0, 0)));
+  ASSERT_TRUE(t->residual_plane);
+  EXPECT_TRUE(parallel(t->residual_plane->b, vq(0, 0, 1)));
+  EXPECT_EQ((*t->residual_plane)(vq(7, -3, 5)), 0);
+}
+
+// The strip pair of the edge on the y axis of the face z = 0 (planes x = ±z/5 at mu = 1/5) and the cone with
+// apex b = (1, 0, 5) on the plane x = z/5 and normal (−1, 2, −2): that plane is tangent to the cone (the
+// restriction to the directions (1, s, 5) is a multiple of (11 s + 52)²), along (11, −52, 55); the residual plane is
+// the pair's other plane x = −z/5.
+TEST(TangentLine, AStripPlaneTangentToAnotherFacesCone) {
+  const Rational mu(1, 5);
+  const Vec3q v = vq(0, -5, 0), e = vq(0, 10, 0), N = vq(0, 0, 1), m = cross(N, e);
+  const Quadric strip = product(affine(m, v), affine(m, v)) + Rational(-1) * (mu * mu * dot(e, e)) *
+                                                                   product(affine(N, v), affine(N, v));
+  const Vec3q b = vq(1, 0, 5);
+  const Quadric cone_b = cone(b, vq(-1, 2, -2), mu);
+  // Why the decider needs the line: the critical system of the pair contains it for every direction.
+  for (const Vec3q& c : {vq(1000003, 1009, 17), vq(-13, 1000033, 101)})
+    EXPECT_THROW(critical_points(c, strip, cone_b), PositiveDimensional);
+  const auto t = tangent_line(strip, cone_b, {v, v + e, b});
+  ASSERT_TRUE(t);
+  EXPECT_EQ(t->point, b);
+  EXPECT_TRUE(parallel(t->direction, vq(11, -52, 55)));
+  EXPECT_TRUE(parallel(t->tangent_plane.b, vq(5, 0, -1)));
+  ASSERT_TRUE(t->residual_plane);
+  EXPECT_TRUE(parallel(t->residual_plane->b, vq(5, 0, 1)));
+  EXPECT_EQ((*t->residual_plane)(vq(0, 3, 0)), 0);
+}
+
+// A common line is not enough: the cone at q = (3, 0, 4) with axis (12, 15, 16) also contains the line
+// through 0 and q (cos = 4/5 at mu = 3/4), but its tangent plane there is another one; nor are two
+// cones in general position tangent.
+TEST(TangentLine, NoneForACommonTransversalLineOrGeneralCones) {
+  const Rational mu(3, 4);
+  const Vec3q p = vq(0, 0, 0), q = vq(3, 0, 4);
+  EXPECT_FALSE(tangent_line(cone(p, vq(0, 0, 1), mu), cone(q, vq(12, 15, 16), mu), {p, q}));
+  EXPECT_FALSE(tangent_line(cone(p, vq(0, 0, 1), mu), cone(vq(1, 2, 3), vq(1, 1, 1), mu), {p, vq(1, 2, 3)}));
+}
+
+// ---- Pieces decided by such a tangency ----------------------------------------------------------------
+
+std::size_t face_with_normal(const Polyhedron& p, const Vec3q& n) {
+  for (std::size_t i = 0; i < p.faces.size(); ++i)
+    if (parallel(p.faces[i].normal, n) && dot(p.faces[i].normal, n) > 0) return i;
+  ADD_FAILURE() << "no face with that normal";
+  return 0;
+}
+
+const Rational kMillionth(1, 1000000);
+
+// A bottom triangle with its rightmost corner p = 0, a top triangle at height 4 with its leftmost corner
+// q = (3 + delta, 0, 4), mu = 3/4. P_bottom^+ ∩ P_top^+ = (F_b + K) ∩ (F_t − K) is non-empty iff
+// F_t − F_b (x ≥ 3 + delta, x = 3 + delta only at q − p) meets the disk of radius mu·4 = 3: at delta = 0
+// only q − p does, on the circle, and the piece is the segment [p, q] on the two cones' tangent line;
+// delta = −10^-6 overlaps (interior), +10^-6 leaves a gap (empty).
+struct Slab {
+  Polyhedron p;
+  std::vector<PieceFace> piece;
+  explicit Slab(const Rational& delta) {
+    std::vector<Vec3q> pts{vq(0, 0, 0), vq(-10, -5, 0), vq(-10, 5, 0), vq(3, 0, 4), vq(13, -5, 4), vq(13, 5, 4)};
+    for (std::size_t k = 3; k < 6; ++k) pts[k].x += delta;
+    p = convex_hull_polyhedron(pts);
+    piece = {{face_with_normal(p, vq(0, 0, 1)), Side::above}, {face_with_normal(p, vq(0, 0, -1)), Side::above}};
+  }
+};
+
+// The edge on the y axis of the face F_i (z = 0, x ≤ 0) has the strip plane x = z/5 at mu = 1/5; the face F_j
+// (internal normal (−1, 2, −2)) has its corner b = (1 + delta, 0, 5) on it at delta = 0 and lies beyond it
+// (x − z/5 > 0) elsewhere. P_i^+ ⊂ {x ≤ z/5} and P_j^- = F_j − K_j ⊂ {x ≥ z/5 + delta}, the plane tangent to
+// b's cone along (11, −52, 55): the piece P_i^+ ∩ P_j^- is the segment of that line from b to y = −5, where
+// it leaves the strip; delta = −10^-6 overlaps (interior), +10^-6 separates (empty). Ten faces with the
+// combo {F_i, F_j, 6, 7} at mu = 1/5 (a random search picked the last point).
+struct StripCone {
+  Polyhedron p;
+  std::vector<PieceFace> piece;
+  explicit StripCone(const Rational& delta) {
+    std::vector<Vec3q> pts{vq(0, -5, 0), vq(0, 5, 0),  vq(-10, 5, 0), vq(-10, -5, 0),
+                           vq(1, 0, 5),  vq(3, 1, 5), vq(3, -1, 3),   vq(-9, 6, 11)};
+    for (std::size_t k = 4; k < 7; ++k) pts[k].x += delta;
+    p = convex_hull_polyhedron(pts);
+    piece = {{face_with_normal(p, vq(0, 0, 1)), Side::above}, {face_with_normal(p, vq(-1, 2, -2)), Side::below}};
+  }
+};
+
+std::string sides_of(const std::vector<PieceFace>& piece) {
+  std::string s;
+  for (const PieceFace& f : piece) s += f.side == Side::above ? '+' : '-';
+  return s;
+}
+
+// The decision in both modes has the expected status; its witness lies in (strictly inside, for interior)
+// every factor by UnionVolume; its certificate passes the independent checker.
+template <class Object>
+void expect_decisions(const Rational& mu, const Rational& delta, PieceStatus expected) {
+  const Object o(delta);
+  const GraphChecker checker(o.p, mu);
+  std::vector<GraphChecker::Factor> factors;
+  for (const PieceFace& f : o.piece) factors.push_back({f.face, f.side == Side::above ? '+' : '-'});
+  for (DecisionMode mode : {DecisionMode::algebraic_only, DecisionMode::fast_then_algebraic}) {
+    SCOPED_TRACE(::testing::Message() << "delta " << delta.get_str() << " mode " << static_cast<int>(mode));
+    const PieceDecision d = PieceDecider(o.p, mu, mode).decide(o.piece);
+    EXPECT_EQ(d.status, expected);
+    if (d.point)
+      for (const PieceFace& f : o.piece) {
+        const Location l = UnionVolume(o.p, f.face, mu).locate(*d.point, f.side);
+        EXPECT_EQ(l == Location::inside, expected == PieceStatus::interior);
+        EXPECT_NE(l, Location::outside);
+      }
+    if (expected == PieceStatus::touching) {
+      ASSERT_TRUE(d.certificate);  // the tangent plane's rational certificate (sigma = 0)
+      EXPECT_EQ(check_dual_certificate(o.p, mu, o.piece, *d.certificate), DualCheck::proves_no_interior);
+    }
+    if (expected != PieceStatus::empty || d.certificate) {
+      EXPECT_EQ(checker.piece_failure(factors, piece_certificate(d, sides_of(o.piece))), std::nullopt);
+    }
+  }
+}
+
+TEST(TangentLinePieces, TranslatedConesTouchAlongASegmentAndOneMillionthDecidesEitherWay) {
+  const Rational mu(3, 4);
+  expect_decisions<Slab>(mu, 0, PieceStatus::touching);
+  expect_decisions<Slab>(mu, -kMillionth, PieceStatus::interior);
+  expect_decisions<Slab>(mu, kMillionth, PieceStatus::empty);
+}
+
+TEST(TangentLinePieces, AStripTangentToAConeTouchesAlongASegmentAndOneMillionthDecidesEitherWay) {
+  const Rational mu(1, 5);
+  expect_decisions<StripCone>(mu, 0, PieceStatus::touching);
+  expect_decisions<StripCone>(mu, -kMillionth, PieceStatus::interior);
+  expect_decisions<StripCone>(mu, kMillionth, PieceStatus::empty);
+}
+
+// The exact graph of the strip/cone object, where the pieces with F_i and F_j meet the tangent pair (the
+// old decider refused them): `regrasp graph --exact-only --certificates` (the algebraic path on every
+// piece) writes a graph that `regrasp check` accepts, with the statuses of the fast path's graph, which
+// passes the checker too.
+TEST(TangentLinePieces, TheExactGraphOfTheStripConeObjectChecks) {
+  const Rational mu(1, 5);
+  const StripCone o(0);
+  const std::vector<Combo> combos = enumerate_combos(face_normals(o.p), mu);
+  ASSERT_FALSE(combos.empty());
+  ExactOptions fast;
+  fast.include_touching = fast.certificates = true;
+  SwitchingGraph a = build_exact(o.p, mu, combos, fast);
+  a.object = {"strip-cone.off", o.p.faces.size(), geometry_hash(o.p)};
+  EXPECT_EQ(check_switching_graph(o.p, a, {true}).failure, std::nullopt);
+
+  const auto dir = testing::scratch_directory("tangent-line");
+  const std::string off = (dir / "strip-cone.off").string(), file = (dir / "graph.json").string();
+  {
+    std::ofstream out(off);
+    write_off(out, o.p);
+  }
+  const testing::CommandResult g = testing::run_regrasp("graph '" + off + "' --mu 1/5 --method exact --exact-only " +
+                                                        "--include-touching --certificates --quiet -o '" + file + "'");
+  ASSERT_EQ(g.exit_code, 0) << g.err;
+  const testing::CommandResult c = testing::run_regrasp("check '" + off + "' '" + file + "'");
+  EXPECT_EQ(c.exit_code, 0) << c.err;
+  EXPECT_NE(c.out.find("all valid"), std::string::npos) << c.out;
+  const nlohmann::json doc = nlohmann::json::parse(testing::read_text_file(file));
+  ASSERT_EQ(doc["cells"].size(), a.cells.size());
+  for (const nlohmann::json& cell : doc["cells"]) {
+    Combo combo;
+    for (std::size_t k = 0; k < 4; ++k) combo[k] = cell["faces"][k].get<std::size_t>();
+    EXPECT_EQ(cell["status"].get<std::string>(), std::string(to_string(a.cells.at(combo).status)));
+  }
+  EXPECT_EQ(doc["links"].size(), a.links.size());
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace regrasp
