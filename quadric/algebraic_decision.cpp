@@ -12,6 +12,7 @@
 #include "quadric/halfspace_filter.h"
 #include "quadric/lp_frame.h"
 #include "quadric/tangent_line.h"
+#include "quadric/tangent_separation.h"
 
 #include <tbb/enumerable_thread_specific.h>
 
@@ -977,6 +978,7 @@ PieceDecision AlgebraicPieceDecider::Impl::decide(const std::vector<PieceFace>& 
   if (work.in_piece.empty()) {
     out.status = PieceStatus::empty;
     out.certificate = work.outer_certificate(DualCheck::proves_empty, piece);
+    if (!out.certificate) out.certificate = near_tangent_certificate(polyhedron, mu, piece);  // a gap below faceting
     return out;
   }
   // Non-empty, no interior witness, no rational certificate: a tangency, or the level test.

@@ -171,13 +171,13 @@ void expect_decisions(const Rational& mu, const Rational& delta, PieceStatus exp
         EXPECT_EQ(l == Location::inside, expected == PieceStatus::interior);
         EXPECT_NE(l, Location::outside);
       }
-    if (expected == PieceStatus::touching) {
-      ASSERT_TRUE(d.certificate);  // the tangent plane's rational certificate (sigma = 0)
-      EXPECT_EQ(check_dual_certificate(o.p, mu, o.piece, *d.certificate), DualCheck::proves_no_interior);
+    if (expected != PieceStatus::interior) {
+      // touching: the tangent plane's certificate (sigma = 0); empty: the near-tangent plane's (sigma < 0)
+      ASSERT_TRUE(d.certificate);
+      EXPECT_EQ(check_dual_certificate(o.p, mu, o.piece, *d.certificate),
+                expected == PieceStatus::empty ? DualCheck::proves_empty : DualCheck::proves_no_interior);
     }
-    if (expected != PieceStatus::empty || d.certificate) {
-      EXPECT_EQ(checker.piece_failure(factors, piece_certificate(d, sides_of(o.piece))), std::nullopt);
-    }
+    EXPECT_EQ(checker.piece_failure(factors, piece_certificate(d, sides_of(o.piece))), std::nullopt);
   }
 }
 
