@@ -972,8 +972,8 @@ PieceDecision AlgebraicPieceDecider::Impl::decide(const std::vector<PieceFace>& 
     if (used.size() == 3) break;
   }
   if (used.empty())
-    throw std::runtime_error("AlgebraicPieceDecider: no generic direction for " + describe(piece) + " (" +
-                             work.refusal + ")");
+    throw std::runtime_error("AlgebraicPieceDecider: no generic direction for " + describe(piece) +
+                             (work.refusal.empty() ? "" : " (" + work.refusal + ")"));
 
   if (work.in_piece.empty()) {
     out.status = PieceStatus::empty;
