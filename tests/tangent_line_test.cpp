@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -147,6 +148,38 @@ struct StripCone {
   }
 };
 
+// The face whose vertex set holds these three points.
+std::size_t face_through(const Polyhedron& p, const std::vector<Vec3q>& points) {
+  for (std::size_t f = 0; f < p.faces.size(); ++f) {
+    std::size_t on = 0;
+    for (std::size_t v : p.faces[f].vertices)
+      on += std::count(points.begin(), points.end(), p.vertices[v]);
+    if (on == points.size()) return f;
+  }
+  ADD_FAILURE() << "no face through these points";
+  return 0;
+}
+
+// Mirrored cones: the bottom face F_1 (normal (1, 0, 5)) has its leftmost corner a = 0, the top face F_2
+// (normal (1, 0, −5)) its rightmost corner b = (delta, 0, 10); at delta = 0 the cones at a and b are mirror
+// images in z = 5, tangent along the z axis, with the plane x = 0 between P_1^+ = F_1 + K_1 (x ≥ 0) and
+// P_2^- = F_2 − K_2 (x ≤ delta): P_1^+ ∩ P_2^- is the ray of the z axis above b. The side faces through
+// a, (10, ∓5, −2) and (−10, ∓5, 8) + delta hold b strictly inside their P^+ and bound the ray: touching
+// along a segment from b; delta = 10^-6 overlaps (interior), −10^-6 separates (empty). mu = 1/5.
+struct MirroredCones {
+  Polyhedron p;
+  std::vector<PieceFace> piece;
+  explicit MirroredCones(const Rational& delta) {
+    std::vector<Vec3q> pts{vq(0, 0, 0), vq(10, -5, -2), vq(10, 5, -2), vq(0, 0, 10), vq(-10, -5, 8), vq(-10, 5, 8)};
+    for (std::size_t k = 3; k < 6; ++k) pts[k].x += delta;
+    p = convex_hull_polyhedron(pts);
+    piece = {{face_with_normal(p, vq(1, 0, 5)), Side::above},
+             {face_with_normal(p, vq(1, 0, -5)), Side::below},
+             {face_through(p, {pts[0], pts[1], pts[4]}), Side::above},
+             {face_through(p, {pts[0], pts[2], pts[5]}), Side::above}};
+  }
+};
+
 std::string sides_of(const std::vector<PieceFace>& piece) {
   std::string s;
   for (const PieceFace& f : piece) s += f.side == Side::above ? '+' : '-';
@@ -165,12 +198,15 @@ void expect_decisions(const Rational& mu, const Rational& delta, PieceStatus exp
     SCOPED_TRACE(::testing::Message() << "delta " << delta.get_str() << " mode " << static_cast<int>(mode));
     const PieceDecision d = PieceDecider(o.p, mu, mode).decide(o.piece);
     EXPECT_EQ(d.status, expected);
-    if (d.point)
+    if (d.point) {  // in every factor; strictly inside all of them iff interior
+      std::size_t inside = 0;
       for (const PieceFace& f : o.piece) {
         const Location l = UnionVolume(o.p, f.face, mu).locate(*d.point, f.side);
-        EXPECT_EQ(l == Location::inside, expected == PieceStatus::interior);
         EXPECT_NE(l, Location::outside);
+        inside += l == Location::inside;
       }
+      EXPECT_EQ(inside == o.piece.size(), expected == PieceStatus::interior);
+    }
     if (expected != PieceStatus::interior) {
       // touching: the tangent plane's certificate (sigma = 0); empty: the near-tangent plane's (sigma < 0)
       ASSERT_TRUE(d.certificate);
@@ -193,6 +229,13 @@ TEST(TangentLinePieces, AStripTangentToAConeTouchesAlongASegmentAndOneMillionthD
   expect_decisions<StripCone>(mu, 0, PieceStatus::touching);
   expect_decisions<StripCone>(mu, -kMillionth, PieceStatus::interior);
   expect_decisions<StripCone>(mu, kMillionth, PieceStatus::empty);
+}
+
+TEST(TangentLinePieces, MirroredConesTouchAlongASegmentAndOneMillionthDecidesEitherWay) {
+  const Rational mu(1, 5);
+  expect_decisions<MirroredCones>(mu, 0, PieceStatus::touching);
+  expect_decisions<MirroredCones>(mu, kMillionth, PieceStatus::interior);
+  expect_decisions<MirroredCones>(mu, -kMillionth, PieceStatus::empty);
 }
 
 // The exact graph of the strip/cone object, where the pieces with F_i and F_j meet the tangent pair (the
