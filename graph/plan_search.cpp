@@ -165,6 +165,7 @@ std::uint32_t PlanRoadmap::piece_pattern(std::size_t cell, const Vec3q& x) const
 std::size_t PlanRoadmap::add_node(Node node) {
   const std::size_t id = boost::add_vertex(roadmap_);
   nodes_.push_back(node);
+  node_contacts_.emplace_back();
   cell_nodes_[node.cell].push_back(id);
   if (node.pattern != kAlone) {
     auto [hub, fresh] = hubs_.emplace(std::pair{node.cell, node.pattern}, id);
@@ -180,6 +181,7 @@ void PlanRoadmap::add_arc(std::size_t from, std::size_t to, bool switching) {
   boost::add_edge(from, to, Arc{switching, arc_ends_.size()}, roadmap_);
   arc_ends_.emplace_back(from, to);
   alignment_cost_.emplace_back();
+  alignment_bound_.push_back(kUnknownBound);
 }
 
 std::uint64_t PlanRoadmap::alignment_cost(std::size_t arc_id) {
@@ -188,10 +190,28 @@ std::uint64_t PlanRoadmap::alignment_cost(std::size_t arc_id) {
     const Node& from = nodes_[arc_ends_[arc_id].first];
     const Node& to = nodes_[arc_ends_[arc_id].second];
     const GraspVolumes v = volumes(from.cell);
-    auto slides = alignment_slides(v, nearest_contacts(v, from.point), from.point, to.point);
+    auto slides = alignment_slides(v, node_contacts(arc_ends_[arc_id].first), from.point, to.point);
     cost = slides ? slides->size() : kInfinite;
   }
   return *cost;
+}
+
+const std::array<Vec3q, 4>& PlanRoadmap::node_contacts(std::size_t node) {
+  std::optional<std::array<Vec3q, 4>>& c = node_contacts_[node];
+  if (!c) c = nearest_contacts(volumes(nodes_[node].cell), nodes_[node].point);
+  return *c;
+}
+
+std::uint64_t PlanRoadmap::alignment_bound(std::size_t arc_id) {
+  std::uint8_t& bound = alignment_bound_[arc_id];
+  if (bound != kUnknownBound) return bound;
+  const auto [from, to] = arc_ends_[arc_id];
+  const std::array<Vec3q, 4>& a = node_contacts(from);
+  const std::array<Vec3q, 4>& b = node_contacts(to);
+  std::uint64_t moving = 0;
+  for (std::size_t i = 0; i < 4; ++i) moving += !(a[i] == b[i]);
+  bound = static_cast<std::uint8_t>(moving);
+  return moving;
 }
 
 std::optional<std::size_t> PlanRoadmap::component(const Combo& combo) const {
@@ -317,38 +337,61 @@ Plan PlanRoadmap::plan(const GraspSpec& start_spec, const GraspSpec& goal_spec, 
                       " concurrency point lies in a convex piece of its cell with no roadmap node (no witness, link "
                       "witness or portal found there)");
 
+  // Lazy shortest path (as in Bohlin and Kavraki's Lazy PRM): an alignment whose cost is not known yet weighs
+  // a lower bound of it (alignment_bound); the shortest path under these weights has its unknown alignments
+  // computed, and the search repeats until its path uses known costs only. Every weight is at most the true
+  // cost, so that path is shortest for the true costs too (papers/plans.md §4).
   const std::size_t n = boost::num_vertices(roadmap_);
   std::vector<std::size_t> predecessor(n);
-  std::vector<std::uint64_t> distance(n, kInfinite);
+  std::vector<Roadmap::edge_descriptor> arc_into(n);
+  std::vector<std::uint64_t> distance(n);
+  const std::uint64_t per_reposition = moves_per_reposition(options.align_by);
   auto weight = boost::make_function_property_map<Roadmap::edge_descriptor, std::uint64_t>(
-      [this, &options](const Roadmap::edge_descriptor& e) -> std::uint64_t {
+      [this, &options, per_reposition](const Roadmap::edge_descriptor& e) -> std::uint64_t {
         const Arc& arc = roadmap_[e];
         if (arc.switching) return 2 + (options.fewest_switchings ? kSwitchingWeight : 0);
-        const std::uint64_t repositionings = alignment_cost(arc.id);
-        return repositionings == kInfinite ? kInfinite : repositionings * moves_per_reposition(options.align_by);
+        const std::optional<std::uint64_t>& known = alignment_cost_[arc.id];
+        const std::uint64_t repositionings = known ? *known : alignment_bound(arc.id);
+        return repositionings == kInfinite ? kInfinite : repositionings * per_reposition;
       });
   auto is_target = [&](std::size_t v) {
     return goal_spec.combo ? nodes_[v].cell == goal.cell : v == *goal.hub;
   };
   struct Visitor : boost::default_dijkstra_visitor {
     std::function<bool(std::size_t)> target;
+    std::vector<Roadmap::edge_descriptor>* arc_into = nullptr;
     void examine_vertex(std::size_t v, const Roadmap&) const {
       if (target(v)) throw Found{v};
     }
+    void edge_relaxed(const Roadmap::edge_descriptor& e, const Roadmap& g) const { (*arc_into)[boost::target(e, g)] = e; }
   } visitor;
   visitor.target = is_target;
+  visitor.arc_into = &arc_into;
   std::optional<std::size_t> reached;
-  try {
-    boost::dijkstra_shortest_paths(
-        roadmap_, *start.hub,
-        boost::predecessor_map(predecessor.data())
-            .distance_map(distance.data())
-            .weight_map(weight)
-            .distance_inf(kInfinite)
-            .distance_zero(std::uint64_t{0})
-            .visitor(visitor));
-  } catch (const Found& found) {
-    reached = found.node;
+  for (bool settled = false; !settled;) {
+    reached.reset();
+    std::fill(distance.begin(), distance.end(), kInfinite);
+    try {
+      boost::dijkstra_shortest_paths(
+          roadmap_, *start.hub,
+          boost::predecessor_map(predecessor.data())
+              .distance_map(distance.data())
+              .weight_map(weight)
+              .distance_inf(kInfinite)
+              .distance_zero(std::uint64_t{0})
+              .visitor(visitor));
+    } catch (const Found& found) {
+      reached = found.node;
+    }
+    if (!reached || distance[*reached] == kInfinite) break;
+    settled = true;
+    for (std::size_t v = *reached; v != *start.hub; v = predecessor[v]) {
+      const Arc& arc = roadmap_[arc_into[v]];
+      if (!arc.switching && !alignment_cost_[arc.id]) {
+        alignment_cost(arc.id);
+        settled = false;
+      }
+    }
   }
   if (!reached || distance[*reached] == kInfinite) {
     const bool same = components_[start.cell] == components_[goal.cell];

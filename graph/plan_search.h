@@ -6,7 +6,7 @@
 // joined (by a finger alignment) when they lie strictly inside the same convex piece (same height signs, all
 // non-zero), and a portal's nudges are joined through the face polygon between their pieces: pieces are
 // joined only where they meet with room, so never across two components of a cell. A link joins its point
-// in both cells (a switching: place, lift). Alignment costs are computed when the search first needs them.
+// in both cells (a switching: place, lift). Alignment costs are computed lazily, along candidate shortest paths.
 // Sound, not complete: papers/plans.md §4 gives the cost model and what the roadmap can miss.
 #pragma once
 
@@ -96,6 +96,10 @@ class PlanRoadmap {
   void add_portals(std::size_t cell, PortalFinder& finder);
   void add_arc(std::size_t from, std::size_t to, bool switching);
   std::uint64_t alignment_cost(std::size_t arc_id);
+  // A lower bound of alignment_cost: each finger whose nearest contact point differs at the ends moves.
+  std::uint64_t alignment_bound(std::size_t arc_id);
+  // c_i(x) at a node, computed once.
+  const std::array<Vec3q, 4>& node_contacts(std::size_t node);
   struct Endpoint {
     std::array<FingerContact, 4> contacts;
     Vec3q x0;
@@ -117,9 +121,12 @@ class PlanRoadmap {
   std::size_t portal_count_ = 0;
   std::vector<std::size_t> components_;
   std::vector<Node> nodes_;
+  std::vector<std::optional<std::array<Vec3q, 4>>> node_contacts_;  // per node, when computed
   std::map<std::pair<std::size_t, std::uint32_t>, std::size_t> hubs_;  // (cell, pattern) -> node
   std::vector<std::pair<std::size_t, std::size_t>> arc_ends_;
   std::vector<std::optional<std::uint64_t>> alignment_cost_;
+  static constexpr std::uint8_t kUnknownBound = 0xff;
+  std::vector<std::uint8_t> alignment_bound_;  // alignment_bound per arc, kUnknownBound until computed
   Roadmap roadmap_;
 };
 
