@@ -17,10 +17,8 @@ Rational on_grid(double value, int bits) {
   return r;
 }
 
-// The double construction: N/|N| + rho (cos phi_k u + sin phi_k w), phi_k = 2 pi k / m, rounded to the grid;
-// `opposite` turns the ring by half a turn (phi_k + pi). Equal doubles for k of m and 2k of 2m, so the
-// vectors of a ring of m are among those of the ring of 2m (papers/faceted.md §5b).
-std::vector<Vec3q> ring(const Vec3q& normal, double rho, std::size_t m, bool opposite) {
+// The double construction: N/|N| + rho (cos phi_k u + sin phi_k w), phi_k = 2 pi k / m, rounded to the grid.
+std::vector<Vec3q> ring_generators(const Vec3q& normal, double rho, std::size_t m) {
   const Vec3d n0 = convert<double>(normal, [](const Rational& q) { return q.get_d(); });
   const double len = std::sqrt(dot(n0, n0));
   const Vec3d n = (1 / len) * n0;
@@ -31,25 +29,11 @@ std::vector<Vec3q> ring(const Vec3q& normal, double rho, std::size_t m, bool opp
   Vec3d u = cross(n, axis);
   u = (1 / std::sqrt(dot(u, u))) * u;
   const Vec3d w = cross(n, u);
-  const double r = opposite ? -rho : rho;
   std::vector<Vec3q> out;
   for (std::size_t k = 0; k < m; ++k) {
     const double phi = 2 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(m);
-    const Vec3d d = n + r * (std::cos(phi) * u + std::sin(phi) * w);
+    const Vec3d d = n + rho * (std::cos(phi) * u + std::sin(phi) * w);
     out.push_back(primitive_vector({on_grid(d.x, 24), on_grid(d.y, 24), on_grid(d.z, 24)}));
-  }
-  return out;
-}
-
-// Generator k on facets k-1 and k (mod m), oriented along N; empty if two facets coincide.
-std::vector<Vec3q> generators_of(const std::vector<Vec3q>& facets, const Vec3q& normal) {
-  std::vector<Vec3q> out;
-  const std::size_t m = facets.size();
-  for (std::size_t k = 0; k < m; ++k) {
-    Vec3q g = cross(facets[(k + m - 1) % m], facets[k]);
-    if (g == Vec3q{}) return {};
-    g = primitive_vector(g);
-    out.push_back(sgn(dot(g, normal)) < 0 ? -g : g);
   }
   return out;
 }
@@ -109,18 +93,12 @@ FacetedPyramid faceted_pyramid(const Vec3q& normal, const Rational& mu, std::siz
   if (facets < 3) throw InputError("faceted pyramid: at least 3 facets are needed, got " + std::to_string(facets));
   if (normal == Vec3q{}) throw InputError("faceted pyramid: the normal is zero");
   const double tan_theta = mu.get_d();
+  const double circumscribed = tan_theta / std::cos(std::numbers::pi / static_cast<double>(facets));
   // Start 2^-20 inside (outside) the exact radius; each failure doubles the margin.
   for (double margin = 0x1p-20; margin < 0.5; margin *= 2) {
-    FacetedPyramid p{kind, {}, {}};
-    if (kind == PyramidKind::inner) {
-      p.generators = ring(normal, tan_theta * (1 - margin), facets, false);
-      p.facet_normals = facets_of(p.generators, normal);
-    } else {
-      // Facet k tangent to the cone (1 + margin) wider along phi_k: inward normal mu' N/|N| - (cos u + sin w),
-      // i.e. N/|N| + (1/mu') (-cos u - sin w). Facets of m are facets of 2m, so outer(2m) ⊆ outer(m).
-      p.facet_normals = ring(normal, 1 / (tan_theta * (1 + margin)), facets, true);
-      p.generators = generators_of(p.facet_normals, normal);
-    }
+    const double rho = kind == PyramidKind::inner ? tan_theta * (1 - margin) : circumscribed * (1 + margin);
+    FacetedPyramid p{kind, ring_generators(normal, rho, facets), {}};
+    p.facet_normals = facets_of(p.generators, normal);
     if (verify_pyramid(p, normal, mu)) return p;
   }
   throw std::logic_error("faceted_pyramid: no verified pyramid for mu = " + to_string(mu));

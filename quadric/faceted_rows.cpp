@@ -30,11 +30,8 @@ FacetedRows faceted_rows(const LpFrame& frame, const Polyhedron& polyhedron, std
   const double pi = std::numbers::pi;
   const double rho = kind == PyramidKind::inner ? mu * (1 - kMargin) : mu / std::cos(pi / static_cast<double>(m)) * (1 + kMargin);
   std::vector<Vec3d> gen;  // generators of sC
-  // Inner generators at 2 pi k / m; outer ones half a step on, between facets tangent at 2 pi k / m
-  // (faceted_pyramid's construction).
-  const double phase = kind == PyramidKind::inner ? 0 : 0.5;
   for (std::size_t k = 0; k < m; ++k) {
-    const double phi = 2 * pi * (static_cast<double>(k) + phase) / static_cast<double>(m);
+    const double phi = 2 * pi * static_cast<double>(k) / static_cast<double>(m);
     gen.push_back(s * (n + rho * (std::cos(phi) * u + std::sin(phi) * w)));
   }
   FacetedRows out;
