@@ -5,6 +5,7 @@
 // by the independent checker; and the exact graph of such an object through `regrasp graph` and `regrasp check`.
 #include "core/combos.h"
 #include "core/convex_hull.h"
+#include "core/geometry_hash.h"
 #include "core/union_volume.h"
 #include "core/write_off.h"
 #include "graph/exact_builder.h"
@@ -237,26 +238,41 @@ TEST(TangentLinePieces, MirroredConesTouchAlongASegmentAndOneMillionthDecidesEit
   expect_decisions<MirroredCones>(mu, -kMillionth, PieceStatus::empty);
 }
 
-// The exact graph of the strip/cone object, whose pieces with F_i and F_j meet the tangent pair (the old
-// decider refused them for every direction): `regrasp graph --method exact --certificates` writes a graph
-// that `regrasp check` accepts. (--exact-only on this object currently stalls in the pruning LPs on the
-// new outer pyramids, before any tangent-line code runs: papers/exact-method.md §4.1.)
+// The exact graph of the strip/cone object, where the pieces with F_i and F_j meet the tangent pair (the
+// old decider refused them): `regrasp graph --exact-only --certificates` (the algebraic path on every
+// piece) writes a graph that `regrasp check` accepts, with the statuses of the fast path's graph, which
+// passes the checker too.
 TEST(TangentLinePieces, TheExactGraphOfTheStripConeObjectChecks) {
+  const Rational mu(1, 5);
   const StripCone o(0);
+  const std::vector<Combo> combos = enumerate_combos(face_normals(o.p), mu);
+  ASSERT_FALSE(combos.empty());
+  ExactOptions fast;
+  fast.include_touching = fast.certificates = true;
+  SwitchingGraph a = build_exact(o.p, mu, combos, fast);
+  a.object = {"strip-cone.off", o.p.faces.size(), geometry_hash(o.p)};
+  EXPECT_EQ(check_switching_graph(o.p, a, {true}).failure, std::nullopt);
+
   const auto dir = testing::scratch_directory("tangent-line");
   const std::string off = (dir / "strip-cone.off").string(), file = (dir / "graph.json").string();
   {
     std::ofstream out(off);
     write_off(out, o.p);
   }
-  const testing::CommandResult g = testing::run_regrasp("graph '" + off + "' --mu 1/5 --method exact " +
+  const testing::CommandResult g = testing::run_regrasp("graph '" + off + "' --mu 1/5 --method exact --exact-only " +
                                                         "--include-touching --certificates --quiet -o '" + file + "'");
   ASSERT_EQ(g.exit_code, 0) << g.err;
   const testing::CommandResult c = testing::run_regrasp("check '" + off + "' '" + file + "'");
   EXPECT_EQ(c.exit_code, 0) << c.err;
   EXPECT_NE(c.out.find("all valid"), std::string::npos) << c.out;
   const nlohmann::json doc = nlohmann::json::parse(testing::read_text_file(file));
-  EXPECT_EQ(doc["cells"].size(), enumerate_combos(face_normals(o.p), Rational(1, 5)).size());
+  ASSERT_EQ(doc["cells"].size(), a.cells.size());
+  for (const nlohmann::json& cell : doc["cells"]) {
+    Combo combo;
+    for (std::size_t k = 0; k < 4; ++k) combo[k] = cell["faces"][k].get<std::size_t>();
+    EXPECT_EQ(cell["status"].get<std::string>(), std::string(to_string(a.cells.at(combo).status)));
+  }
+  EXPECT_EQ(doc["links"].size(), a.links.size());
   std::filesystem::remove_all(dir);
 }
 
