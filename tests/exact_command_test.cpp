@@ -95,20 +95,26 @@ TEST(ExactCommand, CertificatesPassTheChecker) {
 // With --geometry every non-empty cell carries vertices and a box, which the independent checker verifies
 // (every vertex exactly in the closed cell, vertices and witness inside the box); the regular
 // tetrahedron's cell has its four corners among its vertices and a box symmetric about the origin.
-TEST(ExactCommand, GeometryPassesTheChecker) {
-  const auto dir = scratch_directory("exact-geometry");
-  for (const char* name : {"tetrahedron.off", "octahedron.off"}) {
-    SCOPED_TRACE(name);
-    const std::string object = source_path(std::string("data/objects/") + name), out = (dir / "g.json").string();
+namespace {
+
+void expect_geometry_passes_the_checker(const std::string& name) {
+  const auto dir = scratch_directory("exact-geometry-" + name);
+  {
+    const std::string object = source_path("data/objects/" + name), out = (dir / "g.json").string();
     CommandResult r = run_regrasp("graph '" + object + "' --method exact --geometry --quiet -o '" + out + "'");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const nlohmann::json g = nlohmann::json::parse(read_text_file(out));
     ASSERT_FALSE(g["cells"].empty());
+    std::size_t with_geometry = 0;
     for (const auto& cell : g["cells"]) {
-      ASSERT_TRUE(cell.contains("geometry")) << cell.dump();
+      // An empty cell has no points, so no geometry; every other one is a bounded region with vertices.
+      ASSERT_EQ(cell.contains("geometry"), cell["status"] != "empty") << cell.dump();
+      if (!cell.contains("geometry")) continue;
+      ++with_geometry;
       EXPECT_GE(cell["geometry"]["vertices"].size(), 4u);
     }
-    if (std::string(name) == "tetrahedron.off") {
+    EXPECT_GT(with_geometry, 0u);
+    if (name == "tetrahedron.off") {
       const auto& geometry = g["cells"][0]["geometry"];
       std::size_t corners = 0;
       for (const auto& v : geometry["vertices"]) {
@@ -126,6 +132,12 @@ TEST(ExactCommand, GeometryPassesTheChecker) {
   }
   std::filesystem::remove_all(dir);
 }
+
+}  // namespace
+
+TEST(ExactCommand, GeometryPassesTheCheckerOnTheTetrahedron) { expect_geometry_passes_the_checker("tetrahedron.off"); }
+// 4 interior cells, 44 vertices (8 and 14 each); the checker's Sturm tests take most of the time.
+TEST(ExactCommand, GeometryPassesTheCheckerOnPaperA14) { expect_geometry_passes_the_checker("paper-a-14.off"); }
 
 TEST(ExactCommand, ExactOptionsNeedTheExactMethod) {
   const auto dir = scratch_directory("exact-command");
