@@ -723,22 +723,60 @@ struct PieceWork {
     return std::nullopt;
   }
 
-  // A rational point strictly inside every factor near the centroid of the points found in S.
+  // A rational point strictly inside every factor near the centroid of the points found in S; when the
+  // centroid is in S but on the boundary of some factors (the points found lie on one flat side of S),
+  // it is pushed inwards along −Σ ∇Q of the patches holding it (papers/exact-method.md §6.4).
   std::optional<Vec3q> interior_witness() const {
     if (in_piece.size() < 2) return std::nullopt;
+    Vec3q centre;
     for (int digits : {20, 60}) {
       Vec3q sum{};
       for (const Candidate& x : in_piece) sum = sum + x.approximation(digits);
-      const Vec3q centre = Rational(1, static_cast<long>(in_piece.size())) * sum;
-      bool inside = true;
-      for (const PieceBoundary* b : bounds)
-        if (locate_in_piece(*b, [&](const Quadric& q) { return sign_at(q, centre); }) != Location::inside) {
-          inside = false;
-          break;
-        }
-      if (inside) return centre;
+      centre = Rational(1, static_cast<long>(in_piece.size())) * sum;
+      if (strictly_inside(centre)) return centre;
+    }
+    return pushed_inwards(centre);
+  }
+
+  bool strictly_inside(const Vec3q& x) const {
+    return std::all_of(bounds.begin(), bounds.end(), [&](const PieceBoundary* b) {
+      return locate_in_piece(*b, [&](const Quadric& q) { return sign_at(q, x); }) == Location::inside;
+    });
+  }
+
+  // x ∈ S on the boundary of some factors: x + t d, d = −Σ ∇Q/|∇Q|∞ over the patches holding x (Q ≤ 0
+  // inside every patch), for t = r 2^-k, r the spread of the points found. The exact test decides.
+  std::optional<Vec3q> pushed_inwards(const Vec3q& x) const {
+    auto sign_of = [&](const Quadric& q) { return sign_at(q, x); };
+    Vec3q d{};
+    for (const PieceBoundary* b : bounds) {
+      const Location where = locate_in_piece(*b, sign_of);
+      if (where == Location::outside) return std::nullopt;
+      if (where == Location::inside) continue;
+      auto add = [&](const Patch& p) {
+        if (!patch_contains(p, sign_of)) return;
+        const Vec3q g = p.surface.gradient(x);
+        const Rational n = max_norm(g);
+        if (sgn(n) != 0) d = d - (1 / n) * g;
+      };
+      add(b->face_patch);
+      for (const Patch& p : b->strips) add(p);
+      for (const Patch& p : b->cones) add(p);
+    }
+    const Rational n = max_norm(d);
+    Rational r = 0;
+    for (const Candidate& y : in_piece) r = std::max(r, max_norm(y.approximation(20) - x));
+    if (sgn(n) == 0 || sgn(r) == 0) return std::nullopt;
+    Vec3q step = (r / n) * d;
+    for (int k = 0; k < 64; ++k) {
+      step = Rational(1, 2) * step;
+      if (strictly_inside(x + step)) return x + step;
     }
     return std::nullopt;
+  }
+
+  static Rational max_norm(const Vec3q& v) {
+    return std::max({abs(v.x), abs(v.y), abs(v.z)});
   }
 
   // Every point of S found for direction c has the same c·x: min = max of c over S, so S is planar.
