@@ -10,6 +10,8 @@
 #include "quadric/certificate_search.h"
 #include "quadric/piece_lp.h"
 
+#include "tests/piece_support.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,16 +22,6 @@
 
 namespace {
 using namespace regrasp;
-
-Polyhedron object(const std::string& name) {
-  return read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + name);
-}
-
-std::vector<PieceFace> piece_of(const Combo& c, int pattern) {
-  std::vector<PieceFace> piece;
-  for (int i = 0; i < 4; ++i) piece.push_back({c[i], (pattern >> i & 1) ? Side::below : Side::above});
-  return piece;
-}
 
 bool strictly_inside(const std::vector<UnionVolume>& volumes, const std::vector<PieceFace>& piece, const Vec3q& x) {
   for (const PieceFace& f : piece)
@@ -46,7 +38,7 @@ bool in_piece(const std::vector<UnionVolume>& volumes, const std::vector<PieceFa
 // Where the certificate fast path settles a piece (exactly verified), the algebraic path agrees, and its
 // own certificates check.
 TEST(AlgebraicDecision, AgreesWithTheFastPathOnTheTruncatedOctahedron) {
-  const Polyhedron p = object("truncated-octahedron.off");
+  const Polyhedron p = regrasp::testing::bundled_object("truncated-octahedron.off");
   const Rational mu(1, 5);
   const AlgebraicPieceDecider decider(p, mu);
   std::vector<UnionVolume> volumes;
@@ -56,7 +48,7 @@ TEST(AlgebraicDecision, AgreesWithTheFastPathOnTheTruncatedOctahedron) {
   ASSERT_GE(combos.size(), 2u);
   for (const Combo& c : {combos.front(), combos.back()})
     for (int pattern = 0; pattern < 16; ++pattern) {
-      const auto piece = piece_of(c, pattern);
+      const auto piece = regrasp::testing::combo_piece(c, pattern);
       SCOPED_TRACE(::testing::Message() << c[0] << ' ' << c[1] << ' ' << c[2] << ' ' << c[3] << " pattern " << pattern);
       const PieceDecision d = decider.decide(piece);
       EXPECT_EQ(d.path, DecisionPath::algebraic);
@@ -254,7 +246,7 @@ TEST(AlgebraicDecision, AgreesWithSamplingAndFacetedLpsOnRandomHulls) {
     std::vector<Vec3q> samples;
     for (int k = 0; k < 20000; ++k) samples.push_back(random_point(engine, box, 1 << 20));
     for (int pattern = 0; pattern < 16; ++pattern) {
-      const auto piece = piece_of(c, pattern);
+      const auto piece = regrasp::testing::combo_piece(c, pattern);
       SCOPED_TRACE(::testing::Message() << "seed " << seed << " pattern " << pattern);
       const PieceDecision d = decider.decide(piece);
       std::vector<const FacetedVolume*> in, out;

@@ -15,6 +15,8 @@
 #include "quadric/piece_decision.h"
 #include "quadric/piece_lp.h"
 
+#include "tests/piece_support.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -25,16 +27,6 @@
 namespace {
 using namespace regrasp;
 
-Polyhedron object(const std::string& name) {
-  return read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + name);
-}
-
-std::vector<PieceFace> piece_of(const Combo& c, unsigned pattern) {
-  std::vector<PieceFace> piece;
-  for (unsigned i = 0; i < 4; ++i) piece.push_back({c[i], (pattern >> i & 1u) ? Side::below : Side::above});
-  return piece;
-}
-
 // The cell's 16 pieces decided by the fast path (exact certificates), and the points it found in them.
 struct Pieces {
   std::array<PieceStatus, 16> status{};
@@ -44,7 +36,7 @@ Pieces decide_pieces(const Polyhedron& p, const Rational& mu, const Combo& c) {
   const PieceDecider decider(p, mu, DecisionMode::fast_then_algebraic);
   Pieces out;
   for (unsigned s = 0; s < 16; ++s) {
-    const PieceDecision d = decider.decide(piece_of(c, s));
+    const PieceDecision d = decider.decide(regrasp::testing::combo_piece(c, s));
     out.status[s] = d.status;
     if (d.point) out.points.push_back(*d.point);
   }
@@ -153,7 +145,7 @@ void expect_vertices_on_the_boundary(const Polyhedron& p, const Rational& mu, co
 // (x, y, z) → (y, z, x) and (x, y, z) → (x, −y, −z). The vertex set must be too, and the box is a cube
 // centred at the origin (the outward roundings of ±M are exact negatives).
 TEST(CellGeometry, TetrahedronCellIsOnItsBoundaryAndSymmetric) {
-  const Polyhedron p = object("tetrahedron.off");
+  const Polyhedron p = regrasp::testing::bundled_object("tetrahedron.off");
   const Rational mu(1, 5);
   const auto combos = enumerate_combos(face_normals(p), mu);
   ASSERT_EQ(combos.size(), 1u);
@@ -192,7 +184,7 @@ void expect_box_between_faceted_cells(const Polyhedron& p, const Rational& mu, c
     FacetedVolume bound;
     bound.halfspaces = {h};
     std::vector<const FacetedVolume*> v{&bound};
-    for (const PieceFace& f : piece_of(c, s)) v.push_back(&level.volume(f.face, f.side));
+    for (const PieceFace& f : regrasp::testing::combo_piece(c, s)) v.push_back(&level.volume(f.face, f.side));
     return solve_piece(v).status != PieceStatus::empty;
   };
   const Rational tiny(Integer(1), Integer("10000000000000000000000000000000000000000"));  // 10^-40
@@ -214,7 +206,7 @@ void expect_box_between_faceted_cells(const Polyhedron& p, const Rational& mu, c
 }
 
 TEST(CellGeometry, TetrahedronBoxLiesBetweenTheInnerAndOuterFacetedCells) {
-  const Polyhedron p = object("tetrahedron.off");
+  const Polyhedron p = regrasp::testing::bundled_object("tetrahedron.off");
   const Rational mu(1, 5);
   const Combo c = enumerate_combos(face_normals(p), mu).front();
   const CellGeometry g = AlgebraicPieceDecider(p, mu).focus_cell_geometry(c, decide_pieces(p, mu, c).status);
@@ -225,7 +217,7 @@ TEST(CellGeometry, TetrahedronBoxLiesBetweenTheInnerAndOuterFacetedCells) {
 // moved object: the vertex count is unchanged, the vertices still lie on the boundary, and the box lies
 // between the moved faceted cells; a translation alone moves the box by exactly its vector.
 TEST(CellGeometry, RigidMotionKeepsTheVertexCount) {
-  const Polyhedron p = object("tetrahedron.off");
+  const Polyhedron p = regrasp::testing::bundled_object("tetrahedron.off");
   const Rational mu(1, 5);
   const Combo c = enumerate_combos(face_normals(p), mu).front();
   const CellGeometry g = AlgebraicPieceDecider(p, mu).focus_cell_geometry(c, decide_pieces(p, mu, c).status);

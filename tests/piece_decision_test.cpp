@@ -10,6 +10,8 @@
 #include "quadric/faceted_rows.h"
 #include "quadric/piece_decision.h"
 
+#include "tests/piece_support.h"
+
 #include <gtest/gtest.h>
 #include <tbb/parallel_for.h>
 
@@ -22,17 +24,6 @@
 namespace {
 
 using namespace regrasp;
-
-Polyhedron object(const std::string& name) {
-  return read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + name);
-}
-
-// The 16 pieces of a combo: bit k of the pattern set means face k below.
-std::vector<PieceFace> piece_of(const Combo& c, unsigned pattern) {
-  std::vector<PieceFace> piece;
-  for (std::size_t k = 0; k < 4; ++k) piece.push_back({c[k], (pattern >> k) & 1 ? Side::below : Side::above});
-  return piece;
-}
 
 Rational clamp01(const Rational& t) { return t < 0 ? Rational(0) : t > 1 ? Rational(1) : t; }
 
@@ -80,7 +71,7 @@ void check_all_pieces(const Polyhedron& p, const Rational& mu, const PieceDecide
                       std::map<PieceStatus, int>* counts = nullptr) {
   for (const Combo& c : enumerate_combos(face_normals(p), mu))
     for (unsigned s = 0; s < 16; ++s) {
-      const std::vector<PieceFace> piece = piece_of(c, s);
+      const std::vector<PieceFace> piece = regrasp::testing::combo_piece(c, s);
       SCOPED_TRACE(::testing::Message() << "combo " << c[0] << " " << c[1] << " " << c[2] << " " << c[3] << " pattern " << s);
       const PieceDecision d = decider.decide(piece);
       if (counts) ++(*counts)[d.status];
@@ -109,7 +100,7 @@ TEST(PieceDecision, EveryPieceOfEveryComboCarriesAValidProof) {
   const Rational mu(1, 5);
   for (const char* name : {"octahedron.off", "truncated-octahedron.off", "paper-a-14.off", "random-20.off"}) {
     SCOPED_TRACE(name);
-    const Polyhedron p = object(name);
+    const Polyhedron p = regrasp::testing::bundled_object(name);
     const PieceDecider decider(p, mu, DecisionMode::fast_then_algebraic);
     std::map<PieceStatus, int> counts;
     check_all_pieces(p, mu, decider, &counts);
@@ -134,7 +125,7 @@ TEST(PieceDecision, SampledInteriorPointsAreNeverInAPieceCalledEmpty) {
       const Vec3q x{random_rational(engine, 130, 5), random_rational(engine, 130, 5), random_rational(engine, 130, 5)};
       for (std::size_t ci = 0; ci < combos.size(); ++ci)
         for (unsigned s = 0; s < 16; ++s) {
-          const std::vector<PieceFace> piece = piece_of(combos[ci], s);
+          const std::vector<PieceFace> piece = regrasp::testing::combo_piece(combos[ci], s);
           if (seen.count({ci, s}) || !strictly_in_piece(p, mu, piece, x)) continue;
           seen.insert({ci, s});
           ++hits;
@@ -146,7 +137,7 @@ TEST(PieceDecision, SampledInteriorPointsAreNeverInAPieceCalledEmpty) {
 }
 
 TEST(PieceDecision, TruncatedOctahedronAllAbovePiecesHoldTheCentre) {
-  const Polyhedron p = object("truncated-octahedron.off");
+  const Polyhedron p = regrasp::testing::bundled_object("truncated-octahedron.off");
   const Rational mu(1, 5);
   Vec3q centre{};
   for (const Vec3q& v : p.vertices) centre = centre + v;
@@ -155,7 +146,7 @@ TEST(PieceDecision, TruncatedOctahedronAllAbovePiecesHoldTheCentre) {
   const std::vector<Combo> combos = enumerate_combos(face_normals(p), mu);
   ASSERT_FALSE(combos.empty());
   for (const Combo& c : combos) {
-    const std::vector<PieceFace> piece = piece_of(c, 0);
+    const std::vector<PieceFace> piece = regrasp::testing::combo_piece(c, 0);
     ASSERT_TRUE(strictly_in_piece(p, mu, piece, centre));  // the centre projects into every face
     const PieceDecision d = decider.decide(piece);
     EXPECT_EQ(d.status, PieceStatus::interior);
@@ -166,7 +157,7 @@ TEST(PieceDecision, TruncatedOctahedronAllAbovePiecesHoldTheCentre) {
 TEST(PieceDecision, AFaceWithItselfIsItsPolygonAndTouching) {
   const Rational mu(1, 5);
   for (const char* name : {"cube.off", "truncated-octahedron.off"}) {
-    const Polyhedron p = object(name);
+    const Polyhedron p = regrasp::testing::bundled_object(name);
     const PieceDecider decider(p, mu, DecisionMode::fast_then_algebraic);
     for (std::size_t f = 0; f < p.faces.size(); ++f) {
       SCOPED_TRACE(::testing::Message() << name << " face " << f);
@@ -188,7 +179,7 @@ TEST(PieceDecision, AFaceWithItselfIsItsPolygonAndTouching) {
 TEST(PieceDecision, FacesSharingAnEdgeAsTheDihedralAngleSays) {
   const Rational mu(1, 5);
   for (const char* name : {"cube.off", "truncated-octahedron.off"}) {
-    const Polyhedron p = object(name);
+    const Polyhedron p = regrasp::testing::bundled_object(name);
     const bool right_angles = std::string(name) == "cube.off";
     const PieceDecider decider(p, mu, DecisionMode::fast_then_algebraic);
     int pairs = 0;
@@ -234,7 +225,7 @@ TEST(PieceDecision, StatusIsInvariantUnderExactRigidMotions) {
     for (const Combo& c : combos)
       for (unsigned s = 0; s < 16; ++s) {
         SCOPED_TRACE(::testing::Message() << "seed " << seed << " pattern " << s);
-        const std::vector<PieceFace> piece = piece_of(c, s);
+        const std::vector<PieceFace> piece = regrasp::testing::combo_piece(c, s);
         const PieceDecision a = dp.decide(piece), b = dq.decide(piece);
         EXPECT_EQ(a.status, b.status);
         if (b.status == PieceStatus::interior) {
@@ -248,11 +239,11 @@ TEST(PieceDecision, StatusIsInvariantUnderExactRigidMotions) {
 // a fresh decider gives sequentially.
 TEST(PieceDecision, ConcurrentDecisionsEqualSequentialOnes) {
   const Rational mu(1, 10);
-  const Polyhedron p = object("paper-c-40.off");
+  const Polyhedron p = regrasp::testing::bundled_object("paper-c-40.off");
   std::vector<std::vector<PieceFace>> pieces;
   const std::vector<Combo> combos = enumerate_combos(face_normals(p), mu);
   for (std::size_t c = 0; c < combos.size(); c += 3)
-    for (unsigned s = 0; s < 16; ++s) pieces.push_back(piece_of(combos[c], s));
+    for (unsigned s = 0; s < 16; ++s) pieces.push_back(regrasp::testing::combo_piece(combos[c], s));
   ASSERT_GT(pieces.size(), 1000u);
   std::vector<PieceDecision> parallel(pieces.size());
   const PieceDecider shared(p, mu, DecisionMode::fast_then_algebraic);
