@@ -97,13 +97,17 @@ TEST(GraspCheck, NoConcurrencyPoint) {
 class CorruptedPlan : public ::testing::Test {
  protected:
   void SetUp() override {
+    plan_with({});
+    ASSERT_TRUE(verify_plan(object_.polyhedron, plan_).ok());
+  }
+  // The plan on paper-b-24 between two fixed combos.
+  void plan_with(const PlanOptions& options) {
     object_ = testing::planned_object(source_path("data/objects/paper-b-24.off"), Rational(1, 5), 20000);
     PlanRoadmap roadmap(object_.polyhedron, object_.graph);
     GraspSpec start, goal;
     start.combo = Combo{0, 7, 16, 22};
     goal.combo = Combo{0, 11, 16, 21};
-    plan_ = roadmap.plan(start, goal);
-    ASSERT_TRUE(verify_plan(object_.polyhedron, plan_).ok());
+    plan_ = roadmap.plan(start, goal, options);
   }
   // The first slide's index, and the first pair of consecutive slides of different fingers.
   std::size_t slide_after(std::size_t k) const {
@@ -189,12 +193,7 @@ TEST_F(CorruptedPlan, AnotherObjectIsRejected) {
 class InRegionPlan : public CorruptedPlan {
  protected:
   void SetUp() override {
-    object_ = testing::planned_object(source_path("data/objects/paper-b-24.off"), Rational(1, 5), 20000);
-    PlanRoadmap roadmap(object_.polyhedron, object_.graph);
-    GraspSpec start, goal;
-    start.combo = Combo{0, 7, 16, 22};
-    goal.combo = Combo{0, 11, 16, 21};
-    plan_ = roadmap.plan(start, goal, PlanOptions{false, AlignBy::switch_in_region});
+    plan_with(PlanOptions{false, AlignBy::switch_in_region});
     for (k_ = 0; k_ + 1 < plan_.moves.size(); ++k_)
       if (plan_.moves[k_].kind == MoveKind::place && plan_.moves[k_ + 1].face == plan_.moves[k_].face) break;
     ASSERT_LT(k_ + 1, plan_.moves.size()) << "no switching within a region";
