@@ -10,6 +10,7 @@
 
 #include <functional>
 #include <iosfwd>
+#include <map>
 #include <string>
 
 namespace regrasp::cli {
@@ -27,6 +28,18 @@ ObjectInfo describe_object(const std::string& path, const Polyhedron& p);
 // --mu: an exact rational friction coefficient, 0 < mu (text like "1/5" or "0.2").
 void add_mu_option(CLI::App& command, std::string& text);
 Rational parse_mu(const std::string& text);
+
+// An option taking one of the names in `choices`, stored as the named value; help and errors list the
+// names (CLI11's CheckedTransformer would show the enum's integers as well).
+template <class Value>
+CLI::Option* add_choice_option(CLI::App& command, const std::string& name, Value& value,
+                               const std::map<std::string, Value>& choices, const std::string& help,
+                               const std::string& default_name) {
+  return command
+      .add_option_function<std::string>(name, [&value, choices](const std::string& s) { value = choices.at(s); }, help)
+      ->check(CLI::IsMember(choices))
+      ->default_str(default_name);
+}
 
 // Writes `path` through a temporary file renamed on success; "-" writes to stdout.
 void write_output_file(const std::string& path, const std::function<void(std::ostream&)>& write);

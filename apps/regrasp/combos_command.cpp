@@ -69,9 +69,7 @@ void add_combos_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand("combos", "Enumerate the combos: four faces whose normals theta-span R^3");
   add_object_options(*command, options->object);
   add_mu_option(*command, options->mu);
-  command->add_option("--method", options->method, "Enumerator")
-      ->transform(CLI::CheckedTransformer(combo_methods, CLI::ignore_case))
-      ->default_str("range-tree");
+  add_choice_option(*command, "--method", options->method, combo_methods, "Enumerator", "range-tree");
   command->add_option("-o,--output", options->output, "Write the combos as JSON to this file ('-' for stdout)");
   command->callback([options] { run_combos(*options); });
 }

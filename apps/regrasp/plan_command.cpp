@@ -14,6 +14,7 @@
 
 #include <iostream>
 #include <memory>
+#include <string>
 
 namespace regrasp::cli {
 namespace {
@@ -29,8 +30,10 @@ struct PlanCommandOptions {
   std::string pictures;
   bool text = false;
   bool fewest_switchings = false;
-  std::string align_by = "slide";
+  AlignBy align_by = AlignBy::slide;
 };
+
+const std::map<std::string, AlignBy> align_by_names{{"slide", AlignBy::slide}, {"switch", AlignBy::switch_in_region}};
 
 SwitchingGraph graph_for(const PlanCommandOptions& o, const Polyhedron& polyhedron, const Rational& mu) {
   const ObjectInfo object = describe_object(o.object.path, polyhedron);
@@ -58,7 +61,7 @@ void run_plan(const PlanCommandOptions& o) {
   const SwitchingGraph graph = graph_for(o, polyhedron, mu);
   PlanRoadmap roadmap(polyhedron, graph);
   const Plan plan = roadmap.plan(parse_grasp_spec(o.start, "--start"), parse_grasp_spec(o.goal, "--goal"),
-                                 PlanOptions{o.fewest_switchings, o.align_by == "switch" ? AlignBy::switch_in_region : AlignBy::slide});
+                                 PlanOptions{o.fewest_switchings, o.align_by});
   if (!o.output.empty()) write_output_file(o.output, [&plan](std::ostream& out) { write_plan(out, plan); });
   if (o.text) write_plan_text(std::cout, plan);
   if (!o.pictures.empty()) write_plan_pictures(o.pictures, polyhedron, plan);
@@ -85,11 +88,10 @@ void add_plan_command(CLI::App& app) {
   command->add_option("--goal", options->goal, "Goal: a combo 'a,b,c,d' or four contacts")->required();
   command->add_flag("--fewest-switchings", options->fewest_switchings,
                     "Fewest switchings first, then fewest moves (default: fewest moves)");
-  command->add_option("--align-by", options->align_by,
-                      "How a finger moves within its independent contact region while x0 is held: slide, or switch "
-                      "(place the free finger at the new point, then lift the finger: two moves)")
-      ->check(CLI::IsMember({"slide", "switch"}))
-      ->capture_default_str();
+  add_choice_option(*command, "--align-by", options->align_by, align_by_names,
+                    "How a finger moves within its independent contact region while x0 is held: slide, or switch "
+                    "(place the free finger at the new point, then lift the finger: two moves)",
+                    "slide");
   command->add_option("-o,--output", options->output, "Plan file (regrasp-plan/1 JSON; - for stdout)");
   command->add_flag("--text", options->text, "Print the plan as text on stdout");
   command->add_option("--pictures", options->pictures, "Directory for one SVG and PNG per state and index.html");
