@@ -104,6 +104,7 @@ TEST_F(PlanCommand, AlignByErrors) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--align-by"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("roll"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("{slide,switch}"), std::string::npos) << r.err;  // the choices by name
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   // The option changes the moves, not the checks: an invalid start is still named.
   const CommandResult bad = run_regrasp(plan_args("0,1,2,3", "0,11,16,21") + " --align-by switch");
