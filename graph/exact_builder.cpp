@@ -13,6 +13,8 @@
 #include <array>
 #include <chrono>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <numeric>
 #include <optional>
 
@@ -59,18 +61,19 @@ struct Counts {
 };
 
 
-// Separating directions (quadric/pair_separation.h) of every pair of factors of two different faces.
+// Separating directions (quadric/pair_separation.h) of pairs of factors of two different faces, each
+// found on first use (a graph over a few combos of a large object needs few of the n² pairs).
 class PairSeparations {
  public:
-  PairSeparations(const Polyhedron& polyhedron, const Rational& mu) : factors_(2 * polyhedron.faces.size()) {
-    table_.resize(factors_ * factors_);
-    tbb::parallel_for(std::size_t{0}, factors_, [&](std::size_t i) {
-      for (std::size_t j = i + 1; j < factors_; ++j)
-        if (i / 2 != j / 2) table_[i * factors_ + j] = separating_direction(polyhedron, mu, factor(i), factor(j));
-    });
+  PairSeparations(const Polyhedron& polyhedron, const Rational& mu)
+      : polyhedron_(polyhedron), mu_(mu), factors_(2 * polyhedron.faces.size()),
+        entries_(std::make_unique<Entry[]>(factors_ * factors_)) {}
+  // For factors of different faces: w with (w, -w) proving P_a ∩ P_b empty, if one was found.
+  const std::optional<Vec3q>& get(PieceFace a, PieceFace b) const {
+    Entry& e = entries_[index(a) * factors_ + index(b)];
+    std::call_once(e.once, [&] { e.w = separating_direction(polyhedron_, mu_, a, b); });
+    return e.w;
   }
-  // For factors of faces a < b: w with (w, -w) proving P_a ∩ P_b empty, if one was found.
-  const std::optional<Vec3q>& get(PieceFace a, PieceFace b) const { return table_[index(a) * factors_ + index(b)]; }
 
   // The first pair (k < l in piece order) of a piece's factors that is separated, with its direction.
   struct Hit {
@@ -80,16 +83,22 @@ class PairSeparations {
   std::optional<Hit> find(const std::vector<PieceFace>& piece) const {
     for (std::size_t k = 0; k < piece.size(); ++k)
       for (std::size_t l = k + 1; l < piece.size(); ++l)
-        if (const std::optional<Vec3q>& w = get(piece[k], piece[l])) return Hit{k, l, *w};
+        if (piece[k].face != piece[l].face)
+          if (const std::optional<Vec3q>& w = get(piece[k], piece[l])) return Hit{k, l, *w};
     return std::nullopt;
   }
 
  private:
-  static PieceFace factor(std::size_t i) { return {i / 2, i % 2 ? Side::below : Side::above}; }
+  struct Entry {
+    std::once_flag once;
+    std::optional<Vec3q> w;
+  };
   static std::size_t index(PieceFace f) { return 2 * f.face + (f.side == Side::below); }
 
+  const Polyhedron& polyhedron_;
+  Rational mu_;
   std::size_t factors_;
-  std::vector<std::optional<Vec3q>> table_;
+  std::unique_ptr<Entry[]> entries_;
 };
 
 // A piece proved empty by a separated pair of its factors: w, -w on them and 0 elsewhere is its certificate.
