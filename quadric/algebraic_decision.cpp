@@ -10,6 +10,7 @@
 #include "quadric/faceted_pyramid.h"
 #include "quadric/faceted_volume.h"
 #include "quadric/halfspace_filter.h"
+#include "quadric/inner_interior_point.h"
 #include "quadric/lp_frame.h"
 #include "quadric/tangent_line.h"
 #include "quadric/tangent_separation.h"
@@ -1041,8 +1042,15 @@ PieceDecision AlgebraicPieceDecider::Impl::decide(const std::vector<PieceFace>& 
     set_witness(r != work.in_piece.end() ? *r : work.in_piece.front());
     return out;
   }
+  // Last resort, complete when int S ≠ ∅: the inner faceted ladder (papers/exact-method.md §6.4).
+  if (const auto x = inner_interior_point(polyhedron, mu, piece)) {
+    out.status = PieceStatus::interior;
+    out.point = x->point;
+    return out;
+  }
   throw std::runtime_error("AlgebraicPieceDecider: " + describe(piece) +
-                           " is non-empty, but neither an interior point nor a proof of no interior was found");
+                           " is non-empty, but neither an interior point (inner faceted pieces up to " +
+                           std::to_string(kInnerLadderCap) + " ring facets) nor a proof of no interior was found");
 }
 
 namespace {

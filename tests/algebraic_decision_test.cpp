@@ -4,10 +4,12 @@
 #include "core/convex_hull.h"
 #include "core/random_polyhedron.h"
 #include "core/read_polyhedron.h"
+#include "core/rigid_motion.h"
 #include "core/union_volume.h"
 #include "quadric/algebraic_decision.h"
 #include "quadric/boundary_patches.h"
 #include "quadric/certificate_search.h"
+#include "quadric/inner_interior_point.h"
 #include "quadric/piece_lp.h"
 
 #include "tests/piece_support.h"
@@ -142,6 +144,35 @@ TEST(AlgebraicDecision, StripsOnOnePlaneAreTouchingAndOneUnitInAMillionDecidesEi
     ASSERT_TRUE(d.point);
     EXPECT_EQ(d.point->x, 0);
     EXPECT_EQ(d.point->y, 0);
+  }
+}
+
+// The inner faceted ladder alone on the prism, as built and moved by an exact rational rotation (then no
+// ring generator happens to lie on a strip): the interior wedge of angle ~10^-7 (delta = −1) is found at
+// the smallest ring, because the inner volumes' walls at the edge O are the true strip planes (its length
+// is rational); ring generators alone would need thousands. The touching pieces (delta = 0: a plane
+// region; delta = 1: the edge) give nothing (tried up to ring 256: inner ⊆ true at every ring, and the
+// full ladder costs seconds, bench_inner_interior_point).
+TEST(AlgebraicDecision, InnerLadderFindsTheThinWedgeAndNothingWhereThePrismTouches) {
+  const Rational mu(1, 5);
+  RigidMotion turn;
+  turn.rotation = quaternion_rotation(1, 2, 3, 4);
+  turn.translation = {Rational(1, 3), Rational(-7), Rational(5, 2)};
+  for (const RigidMotion& motion : {RigidMotion{}, turn}) {
+    SCOPED_TRACE(motion.translation.y == 0 ? "as built" : "rotated");
+    const Prism lifted(-1);
+    const Polyhedron p = moved(lifted.p, motion);
+    const auto x = inner_interior_point(p, mu, lifted.piece());
+    ASSERT_TRUE(x.has_value());
+    std::vector<UnionVolume> volumes;
+    for (std::size_t i = 0; i < p.faces.size(); ++i) volumes.emplace_back(p, i, mu);
+    EXPECT_TRUE(strictly_inside(volumes, lifted.piece(), x->point));
+    EXPECT_EQ(x->ring, 8u);
+    for (long delta : {0L, 1L}) {
+      const Prism prism(delta);
+      EXPECT_FALSE(inner_interior_point(moved(prism.p, motion), mu, prism.piece(), 256).has_value())
+          << "delta " << delta;
+    }
   }
 }
 
