@@ -2,8 +2,10 @@
 // object: the same cell statuses and components, the same candidate links and link statuses, and valid
 // witnesses in both (graph/mode_agreement.h says what must be equal and why).
 //
-// The algebraic path costs ~10-300 ms a piece, so the full graphs of the larger objects are left to the
-// tool (apps/tools/exact_only_compare.cpp, figures in papers/exact-graph.md §7). Here every object gets a
+// The algebraic path costs ~10 ms to ~1 s a piece, so the full graphs of the larger objects at their usual
+// mu are left to the tool (apps/tools/exact_only_compare.cpp, figures in papers/exact-graph.md §7). Whole
+// graphs are compared here for four small objects at 1/5 and for the random hulls of 42, 80 and 160 faces
+// at a mu near their largest mu*, where their graphs are small. At the usual mu every object gets a
 // deterministic subset of its combos (chosen_combos below), picked with the fast mode's graph of a sample
 // (all combos, or 4,000 strided over the enumeration): the first, middle and last sampled combo; the
 // first empty, touching and disconnected cell; both ends of the first interior, touching and empty link;
@@ -30,6 +32,14 @@ struct Case {
 };
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.file << " mu=" << to_string(c.mu); }
+
+// The object's file name without extension, '-' as '_' (a test name).
+std::string case_name(const testing::TestParamInfo<Case>& info) {
+  std::string name = info.param.file;
+  name = name.substr(0, name.find('.'));
+  std::replace(name.begin(), name.end(), '-', '_');
+  return name;
+}
 
 // mu as in bench_exact_graph; the random hulls of 80 faces and more at 1/5 keep enumeration affordable.
 const Case kCases[] = {
@@ -134,12 +144,7 @@ TEST_P(ExactOnly, AgreesWithTheFastModeOnADocumentedSubset) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BundledObjects, ExactOnly, testing::ValuesIn(kCases),
-                         [](const testing::TestParamInfo<Case>& info) {
-                           std::string name = info.param.file;
-                           name = name.substr(0, name.find('.'));
-                           std::replace(name.begin(), name.end(), '-', '_');
-                           return name;
-                         });
+                         case_name);
 
 // The whole graph of the smallest objects, not a subset: every combo and every candidate link.
 TEST(ExactOnlyFull, AgreesWithTheFastModeOnTheWholeGraphOfSmallObjects) {
@@ -153,5 +158,25 @@ TEST(ExactOnlyFull, AgreesWithTheFastModeOnTheWholeGraphOfSmallObjects) {
     for (const std::string& d : mode_disagreements(p, mu, fast, exact)) ADD_FAILURE() << d;
   }
 }
+
+// The whole graph of the large random hulls at a mu just below their largest mu* (0.305, 0.340, 0.345):
+// few combos, so the full graph is affordable, and wide cones, so every piece has many candidate points.
+// (random-400's enumeration at 69/200 alone takes 40 s CPU: it is in papers/exact-graph.md §7 only.)
+class ExactOnlyLargeHull : public testing::TestWithParam<Case> {};
+
+TEST_P(ExactOnlyLargeHull, AgreesWithTheFastModeOnTheWholeGraphNearTheLargestMu) {
+  const Case& c = GetParam();
+  const Polyhedron p = read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + c.file);
+  const std::vector<Combo> combos = enumerate_combos(face_normals(p), c.mu);
+  const SwitchingGraph fast = build_exact(p, c.mu, combos, options(DecisionMode::fast_then_algebraic));
+  const SwitchingGraph exact = build_exact(p, c.mu, combos, options(DecisionMode::algebraic_only));
+  EXPECT_GT(fast.links.size(), 10u);  // a graph, not a handful of isolated cells
+  for (const std::string& d : mode_disagreements(p, c.mu, fast, exact)) ADD_FAILURE() << d;
+}
+
+INSTANTIATE_TEST_SUITE_P(RandomHulls, ExactOnlyLargeHull,
+                         testing::Values(Case{"random-42.off", Rational(1, 4)}, Case{"random-80.off", Rational(3, 10)},
+                                         Case{"random-160.off", Rational(1, 3)}),
+                         case_name);
 
 }  // namespace
