@@ -12,6 +12,7 @@
 #include "quadric/halfspace_filter.h"
 #include "quadric/inner_interior_point.h"
 #include "quadric/lp_frame.h"
+#include "quadric/pencil_split.h"
 #include "quadric/tangent_line.h"
 #include "quadric/tangent_separation.h"
 
@@ -1346,8 +1347,21 @@ struct CellWork {
   }
   std::size_t positive_dimensional = 0;
 
+  // The split of the common curve of surfaces a, b into plane sections (papers §6.5), once per pair.
+  const std::optional<PencilSplit>& split(std::size_t a, std::size_t b) {
+    const auto key = std::minmax(a, b);
+    auto it = splits.find(key);
+    if (it == splits.end()) it = splits.emplace(key, pencil_split(surfaces[key.first].surface.q, surfaces[key.second].surface.q)).first;
+    return it->second;
+  }
+  std::map<std::pair<std::size_t, std::size_t>, std::optional<PencilSplit>> splits;
+  const Quadric& residual(std::size_t a, std::size_t b, const PencilSplit& s) const {
+    return surfaces[s.residual == 0 ? std::min(a, b) : std::max(a, b)].surface.q;
+  }
+
   // The critical points in C of c·x on the curves of two surfaces of two faces (a box extreme that is
-  // not a vertex is one, papers §6.5); false when a system is positive-dimensional. Pairs meeting in
+  // not a vertex is one, papers §6.5); false when a system is positive-dimensional and its curve does
+  // not split into rational plane sections that settle it (split_extremes). Pairs meeting in
   // lines only (two plane pairs, a shared apex, a shared face edge or plane) are skipped: c·x is linear
   // on a line, so its extremes there are vertices.
   bool critical_extremes(const Vec3q& c) {
@@ -1363,12 +1377,54 @@ struct CellWork {
             !may_meet({&sa, &sb}) || share_component(sa.surface.q, sb.surface.q))
           continue;
         try {
-          for (AlgebraicPoint& p : critical_points(c, sa.surface.q, sb.surface.q)) {
-            const Candidate x = algebraic_candidate(std::move(p));
-            if (in_cell(x)) extremes.push_back(x);
-          }
+          keep_extremes(critical_points(c, sa.surface.q, sb.surface.q));
+        } catch (const PositiveDimensional&) {
+          if (!split_extremes(c, a, b)) return false;
+        }
+      }
+    return true;
+  }
+  void keep_extremes(std::vector<AlgebraicPoint> points) {
+    for (AlgebraicPoint& p : points) {
+      const Candidate x = algebraic_candidate(std::move(p));
+      if (in_cell(x)) extremes.push_back(x);
+    }
+  }
+
+  // C4(c) for a pair whose curve splits into the sections {ℓ_k = q_r = 0} (papers §6.5): on a section,
+  // det(c, ∇q_a, ∇q_b) = ℓ_other·det(c, ∇ℓ_k, ∇q_r), so the critical points are those of each section and
+  // the points where the sections cross. A section in a plane normal to c is level: its value is attained
+  // by a vertex or, if a whole closed component lies in C, by its extremes along an axis of the plane.
+  bool split_extremes(const Vec3q& c, std::size_t a, std::size_t b) {
+    const auto& s = split(a, b);
+    if (!s) return false;
+    const Quadric& r = residual(a, b, *s);
+    for (const Quadric& l : s->planes) {
+      if (cross(l.b, c) != Vec3q{}) {
+        try {
+          keep_extremes(critical_points(c, l, r));
         } catch (const PositiveDimensional&) {
           return false;
+        }
+        continue;
+      }
+      bool level = false;
+      for (int k = 0; k < 3 && !level; ++k) {
+        if (sgn(dot(axis(k), c)) != 0) continue;
+        try {
+          keep_extremes(critical_points(axis(k), l, r));
+          level = true;
+        } catch (const PositiveDimensional&) {
+        }
+      }
+      if (!level) return false;
+    }
+    if (s->planes.size() == 2)
+      if (const auto line = plane_intersection(s->planes[0], s->planes[1])) {
+        try {
+          keep_extremes(intersect(r, line->first, line->second));
+        } catch (const PositiveDimensional&) {
+          // the line lies on the curve: c is linear on it, its extremes there are vertices
         }
       }
     return true;

@@ -688,6 +688,36 @@ int AlgebraicPoint::compare_along(const Vec3q& c, const AlgebraicPoint& other) c
   return static_cast<int>(AK().compare_1_object()(va, vb));
 }
 
+std::vector<Rational> rational_roots(const std::vector<Rational>& coefficients) {
+  const Integer scale = common_denominator(coefficients);
+  std::vector<Z> c;
+  for (const Rational& a : coefficients) c.push_back(to_gmpz(Rational(a * scale).get_num()));
+  const Poly1 f(c.begin(), c.end());
+  if (CGAL::is_zero(f)) throw std::invalid_argument("rational_roots: the zero polynomial");
+  if (f.degree() == 0) return {};
+  const Poly1 g = CGAL::Polynomial_traits_d<Poly1>::Make_square_free()(f);
+  // A rational root p/q (lowest terms) of g has q | lc(g): the multiple of 1/lc(g) nearest to a
+  // 2^-(bits of lc + 8) approximation is the only candidate, tested exactly.
+  const Rational lc(Integer(abs(g.lcoeff()).mpz()));
+  const int bits = static_cast<int>(mpz_sizeinbase(g.lcoeff().mpz(), 2)) + 8;
+  std::vector<Rational> out;
+  for (const Real& root : real_roots(g)) {
+    if (root.is_rational()) {
+      out.push_back(to_rational(root.rational()));
+      continue;
+    }
+    const auto [lo, hi] = AK().approximate_absolute_1_object()(root, bits);
+    const Rational scaled = (to_rational(lo) + to_rational(hi)) / 2 * lc + Rational(1, 2);
+    Integer n;
+    mpz_fdiv_q(n.get_mpz_t(), scaled.get_num_mpz_t(), scaled.get_den_mpz_t());
+    Rational t = Rational(n) / lc;
+    t.canonicalize();
+    if (sgn(value_at(g, t)) == 0) out.push_back(t);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 std::optional<Vec3q> AlgebraicPoint::rational() const {
   // A rational root p/q of the integer polynomial V of a coordinate has q | lc(V): round a fine enclosure
   // to that denominator and test the candidate exactly at α.

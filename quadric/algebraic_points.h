@@ -84,4 +84,7 @@ bool share_component(const Quadric& q1, const Quadric& q2);
 // singular and tangency points. At most 8. Throws PositiveDimensional as intersect does.
 std::vector<AlgebraicPoint> critical_points(const Vec3q& c, const Quadric& q1, const Quadric& q2);
 
+// The distinct rational roots of the polynomial Σ coefficients[k] t^k (not identically zero), ascending.
+std::vector<Rational> rational_roots(const std::vector<Rational>& coefficients);
+
 }  // namespace regrasp

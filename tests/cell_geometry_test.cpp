@@ -3,7 +3,10 @@
 // exactly for rational vertices, to 10^-30 for the others), the box holds every vertex, every piece
 // witness and every sampled point of the cell and lies between the boxes of the inner and outer faceted
 // cells, the regular tetrahedron's rotations map the vertex set to itself, and an exact rigid motion
-// keeps the vertex count (a translation moves the box by exactly its vector).
+// keeps the vertex count (a translation moves the box by exactly its vector). On the symmetric objects
+// (octahedron, truncated tetrahedron: cones sharing conics, papers §6.5) every box is exact and maps to
+// the box of the image cell under the objects' coordinate symmetries, dense exact sampling stays in it
+// and the inner faceted cell reaches each of its faces to 10^-3.
 #include "core/combos.h"
 #include "core/random_polyhedron.h"
 #include "core/read_polyhedron.h"
@@ -20,6 +23,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -248,6 +253,183 @@ TEST(CellGeometry, RigidMotionKeepsTheVertexCount) {
       EXPECT_LE(abs(coordinate(b.hi, k) - coordinate(a.hi, k) - coordinate(t, k)), 2 * kDelta) << k;
     }
   }
+}
+
+// ---- Symmetric objects ----------------------------------------------------------------------------------
+
+// Every cell of a bundled object at mu = 1/5 with its geometry, computed once per test program.
+struct ObjectCells {
+  Polyhedron p;
+  std::vector<Combo> combos;
+  std::vector<CellGeometry> cells;
+};
+const ObjectCells& object_cells(const std::string& name) {
+  static std::map<std::string, ObjectCells> cache;
+  auto it = cache.find(name);
+  if (it != cache.end()) return it->second;
+  ObjectCells o{regrasp::testing::bundled_object(name), {}, {}};
+  const Rational mu(1, 5);
+  o.combos = enumerate_combos(face_normals(o.p), mu);
+  const AlgebraicPieceDecider algebraic(o.p, mu);
+  for (const Combo& c : o.combos) o.cells.push_back(algebraic.focus_cell_geometry(c, decide_pieces(o.p, mu, c).status));
+  return cache.emplace(name, std::move(o)).first->second;
+}
+
+// A coordinate permutation with sign changes: x ↦ (s_0 x_{π(0)}, s_1 x_{π(1)}, s_2 x_{π(2)}).
+struct SignedPermutation {
+  std::array<int, 3> from;
+  std::array<int, 3> sign;
+  Vec3q operator()(const Vec3q& x) const {
+    return {sign[0] * coordinate(x, from[0]), sign[1] * coordinate(x, from[1]), sign[2] * coordinate(x, from[2])};
+  }
+};
+
+// The face whose vertex set is the image of face f's (the map must be a symmetry of the object).
+std::size_t image_face(const Polyhedron& p, std::size_t f, const SignedPermutation& g) {
+  std::vector<Vec3q> image;
+  for (std::size_t v : p.faces[f].vertices) image.push_back(g(p.vertices[v]));
+  for (std::size_t h = 0; h < p.faces.size(); ++h)
+    if (p.faces[h].vertices.size() == image.size() &&
+        std::all_of(p.faces[h].vertices.begin(), p.faces[h].vertices.end(), [&](std::size_t v) {
+          return std::find(image.begin(), image.end(), p.vertices[v]) != image.end();
+        }))
+      return h;
+  ADD_FAILURE() << "not a symmetry: face " << f;
+  return f;
+}
+
+// Under a symmetry g of the object, the cell of combo c maps onto the cell of g(c): the box of g(c) is
+// g(box of c) exactly (outward roundings are symmetric under negation), and vertices map to vertices.
+void expect_symmetric(const ObjectCells& o, const SignedPermutation& g) {
+  for (std::size_t i = 0; i < o.combos.size(); ++i) {
+    SCOPED_TRACE(::testing::Message() << "combo " << i);
+    Combo image;
+    for (std::size_t k = 0; k < 4; ++k) image[k] = image_face(o.p, o.combos[i][k], g);
+    std::sort(image.begin(), image.end());
+    const auto at = std::find(o.combos.begin(), o.combos.end(), image);
+    ASSERT_NE(at, o.combos.end());
+    const CellGeometry &a = o.cells[i], &b = o.cells[static_cast<std::size_t>(at - o.combos.begin())];
+    ASSERT_EQ(a.vertices.size(), b.vertices.size());
+    const Box ba = box_of(a), bb = box_of(b);
+    for (int k = 0; k < 3; ++k) {
+      const int j = g.from[k];
+      const Rational lo = coordinate(ba.lo, j), hi = coordinate(ba.hi, j);
+      EXPECT_EQ(coordinate(bb.lo, k), g.sign[k] > 0 ? lo : -hi) << "axis " << k;
+      EXPECT_EQ(coordinate(bb.hi, k), g.sign[k] > 0 ? hi : -lo) << "axis " << k;
+    }
+    std::vector<Near> targets;
+    for (const AlgebraicPointData& v : b.vertices) targets.push_back(near_point(v));
+    for (const AlgebraicPointData& v : a.vertices) {
+      const Near x = near_point(v);
+      const Vec3q y = g(x.x);
+      EXPECT_TRUE(std::any_of(targets.begin(), targets.end(), [&](const Near& t) {
+        const Rational d = x.tolerance + t.tolerance;
+        return abs(y.x - t.x.x) <= d && abs(y.y - t.x.y) <= d && abs(y.z - t.x.z) <= d;
+      })) << y.x.get_d() << ' ' << y.y.get_d() << ' ' << y.z.get_d();
+    }
+  }
+}
+
+// Points of a 40³ grid over the box widened by a quarter of its extent on each side, located exactly in
+// the four union volumes: every point of the cell lies in the box. The inner faceted cell (64 facets, in
+// the cell) reaches each box face to within 10^-3 — a sanity bound on tightness (the exact claim is the
+// algebraic one of papers §6.5; the 64-facet pyramid's radius is cos(π/64) of the cone's).
+void expect_box_sampled(const Polyhedron& p, const Combo& c, const CellGeometry& g) {
+  const Rational mu(1, 5);
+  const Box box = box_of(g);
+  std::vector<UnionVolume> volumes;
+  for (std::size_t f : c) volumes.emplace_back(p, f, mu);
+  const int n = 40;
+  std::size_t inside = 0;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j)
+      for (int k = 0; k <= n; ++k) {
+        Vec3q x;
+        const int ijk[3] = {i, j, k};
+        for (int a = 0; a < 3; ++a) {
+          const Rational lo = coordinate(box.lo, a), w = coordinate(box.hi, a) - lo;
+          (a == 0 ? x.x : a == 1 ? x.y : x.z) = lo - w / 4 + Rational(3, 2) * w * Rational(ijk[a], n);
+        }
+        if (std::any_of(volumes.begin(), volumes.end(), [&](const UnionVolume& u) { return u.locate(x) == Location::outside; }))
+          continue;
+        ++inside;
+        EXPECT_TRUE(box.holds(x)) << x.x.get_d() << ' ' << x.y.get_d() << ' ' << x.z.get_d();
+      }
+  EXPECT_GT(inside, 0u);
+  const FacetedUnionVolumes inner(p, mu, 64, PyramidKind::inner);
+  const Rational slack(1, 1000);
+  for (int k = 0; k < 3; ++k)
+    for (int sign : {1, -1}) {
+      SCOPED_TRACE(::testing::Message() << "axis " << k << " sign " << sign);
+      Vec3q e{};
+      (k == 0 ? e.x : k == 1 ? e.y : e.z) = sign;
+      const Rational face = sign > 0 ? coordinate(box.hi, k) : -coordinate(box.lo, k);
+      bool reached = false;
+      for (unsigned s = 0; s < 16 && !reached; ++s) {
+        FacetedVolume beyond;
+        beyond.halfspaces = {HalfSpace{e, face - slack}};
+        std::vector<const FacetedVolume*> v{&beyond};
+        for (const PieceFace& f : regrasp::testing::combo_piece(c, s)) v.push_back(&inner.volume(f.face, f.side));
+        reached = solve_piece(v).status != PieceStatus::empty;
+      }
+      EXPECT_TRUE(reached);
+    }
+}
+
+TEST(CellGeometry, OctahedronBoxesAreExactAndSymmetric) {
+  const ObjectCells& o = object_cells("octahedron.off");
+  ASSERT_EQ(o.combos.size(), 2u);
+  for (const CellGeometry& g : o.cells) {
+    ASSERT_FALSE(g.vertices.empty());
+    for (int k = 0; k < 3; ++k) EXPECT_TRUE(g.box_tight[k]) << k;
+  }
+  // The octahedron's symmetry group is every signed permutation; three of them generate it.
+  for (const SignedPermutation& g : {SignedPermutation{{1, 2, 0}, {1, 1, 1}}, SignedPermutation{{1, 0, 2}, {1, 1, 1}},
+                                     SignedPermutation{{0, 1, 2}, {-1, 1, 1}}}) {
+    SCOPED_TRACE(::testing::Message() << "map " << g.from[0] << g.from[1] << g.from[2] << " " << g.sign[0]);
+    expect_symmetric(o, g);
+  }
+}
+
+TEST(CellGeometry, OctahedronBoxHoldsTheSampledCell) {
+  const ObjectCells& o = object_cells("octahedron.off");
+  for (std::size_t i = 0; i < o.combos.size(); ++i) {
+    SCOPED_TRACE(::testing::Message() << "combo " << i);
+    expect_box_sampled(o.p, o.combos[i], o.cells[i]);
+    expect_box_between_faceted_cells(o.p, Rational(1, 5), o.combos[i], o.cells[i]);
+  }
+}
+
+// Its vertices are the permutations of (±1, ±1, ±3) with an even number of minus signs: every coordinate
+// permutation and every change of two signs is a symmetry.
+TEST(CellGeometry, TruncatedTetrahedronBoxesAreExactSymmetricAndHoldTheSampledCell) {
+  const ObjectCells& o = object_cells("truncated-tetrahedron.off");
+  ASSERT_EQ(o.combos.size(), 2u);
+  for (const CellGeometry& g : o.cells)
+    for (int k = 0; k < 3; ++k) EXPECT_TRUE(g.box_tight[k]) << k;
+  for (const SignedPermutation& g : {SignedPermutation{{1, 2, 0}, {1, 1, 1}}, SignedPermutation{{1, 0, 2}, {1, 1, 1}},
+                                     SignedPermutation{{0, 1, 2}, {-1, -1, 1}}}) {
+    SCOPED_TRACE(::testing::Message() << "map " << g.from[0] << g.from[1] << g.from[2] << " " << g.sign[0]);
+    expect_symmetric(o, g);
+  }
+  expect_box_sampled(o.p, o.combos[0], o.cells[0]);
+}
+
+// An exact rotation of the octahedron (mirror planes no longer normal to the axes) keeps each cell's
+// vertex count; its boxes are exact too and lie between the moved faceted cells.
+TEST(CellGeometry, RotatedOctahedronKeepsTheVertexCount) {
+  const ObjectCells& o = object_cells("octahedron.off");
+  RigidMotion motion;
+  motion.rotation = quaternion_rotation(1, 2, 3, 4);
+  motion.translation = {Rational(1, 3), Rational(0), Rational(-1, 2)};
+  const Polyhedron q = moved(o.p, motion);
+  const Rational mu(1, 5);
+  const Combo& c = o.combos[0];  // faces keep their ids under `moved`
+  const CellGeometry h = AlgebraicPieceDecider(q, mu).focus_cell_geometry(c, decide_pieces(q, mu, c).status);
+  EXPECT_EQ(h.vertices.size(), o.cells[0].vertices.size());
+  for (int k = 0; k < 3; ++k) EXPECT_TRUE(h.box_tight[k]) << k;
+  expect_vertices_on_the_boundary(q, mu, c, h);
+  expect_box_between_faceted_cells(q, mu, c, h);
 }
 
 }  // namespace
