@@ -1,6 +1,7 @@
 #include "graph/graph_check.h"
 
 #include "core/geometry_hash.h"
+#include "graph/integer_polynomial.h"
 #include "graph/rational_polynomial.h"
 #include "graph/square_root_sum.h"
 
@@ -24,51 +25,59 @@ struct Failure {
 // The field Q(α) of one algebraic point: α isolated, and the common denominator D of its coordinates.
 struct AlgebraicContext {
   IsolatedRoot root;
-  RationalPolynomial denominator;
+  IntegerPolynomial denominator;
   int denominator_sign = 0;
 };
 
-// p(α) / D(α)^e: polynomial expressions in the coordinates of an algebraic point, kept reduced mod m.
+// p(α) / (s D(α)^e), s > 0 an integer: polynomial expressions in the coordinates of an algebraic point.
+// Integer coefficients (no gcd per operation) and no reduction modulo m: the sign routine bounds p over
+// α's interval, and tests divisibility by m only when the bound cannot decide.
 // A value without context is a rational constant (e = 0).
 class AlgebraicValue {
  public:
   AlgebraicValue() = default;
-  AlgebraicValue(const Rational& c) : p_(RationalPolynomial::constant(c)) {}  // NOLINT: implicit on purpose
-  AlgebraicValue(AlgebraicContext* context, RationalPolynomial p, int e)
-      : context_(context), p_(reduce(context, std::move(p))), e_(e) {}
+  AlgebraicValue(const Rational& c)  // NOLINT: implicit on purpose
+      : p_(std::vector<Integer>{c.get_num()}), scale_(c.get_den()) {}
+  AlgebraicValue(AlgebraicContext* context, IntegerPolynomial p, Integer scale, int e)
+      : context_(context), p_(std::move(p)), scale_(std::move(scale)), e_(e) {}
 
   friend AlgebraicValue operator+(const AlgebraicValue& a, const AlgebraicValue& b) { return combine(a, b, 1); }
   friend AlgebraicValue operator-(const AlgebraicValue& a, const AlgebraicValue& b) { return combine(a, b, -1); }
-  friend AlgebraicValue operator-(const AlgebraicValue& a) { return {a.context_, Rational(-1) * a.p_, a.e_}; }
+  friend AlgebraicValue operator-(const AlgebraicValue& a) { return {a.context_, Integer(-1) * a.p_, a.scale_, a.e_}; }
   friend AlgebraicValue operator*(const AlgebraicValue& a, const AlgebraicValue& b) {
-    return {a.context_ ? a.context_ : b.context_, a.p_ * b.p_, a.e_ + b.e_};
+    return {a.context_ ? a.context_ : b.context_, a.p_ * b.p_, a.scale_ * b.scale_, a.e_ + b.e_};
   }
 
   int sign() const {
-    if (!context_) return p_.is_zero() ? 0 : regrasp::sign(p_.leading());
+    if (!context_) return p_.is_zero() ? 0 : sgn(p_.coefficients()[0]);
     const int s = context_->root.sign(p_);
     return e_ % 2 == 1 ? s * context_->denominator_sign : s;
   }
 
  private:
-  static RationalPolynomial reduce(AlgebraicContext* context, RationalPolynomial p) {
-    return context ? remainder(p, context->root.polynomial()) : p;
-  }
-  // p * D^k, reduced.
-  static RationalPolynomial scaled(AlgebraicContext* context, RationalPolynomial p, int k) {
-    for (int i = 0; i < k; ++i) p = reduce(context, p * context->denominator);
+  // p D^k.
+  static IntegerPolynomial scaled(const AlgebraicContext* context, IntegerPolynomial p, int k) {
+    for (int i = 0; i < k; ++i) p = p * context->denominator;
     return p;
   }
+  // a ± b over the common s_a s_b D^max(e_a, e_b) (just s when both scales are s).
   static AlgebraicValue combine(const AlgebraicValue& a, const AlgebraicValue& b, int sign_of_b) {
     AlgebraicContext* context = a.context_ ? a.context_ : b.context_;
     const int e = std::max(a.e_, b.e_);
-    RationalPolynomial pa = scaled(context, a.p_, e - a.e_);
-    RationalPolynomial pb = scaled(context, b.p_, e - b.e_);
-    return {context, sign_of_b > 0 ? pa + pb : pa - pb, e};
+    IntegerPolynomial pa = scaled(context, a.p_, e - a.e_);
+    IntegerPolynomial pb = scaled(context, b.p_, e - b.e_);
+    Integer scale = a.scale_;
+    if (a.scale_ != b.scale_) {
+      pa = b.scale_ * pa;
+      pb = a.scale_ * pb;
+      scale *= b.scale_;
+    }
+    return {context, sign_of_b > 0 ? pa + pb : pa - pb, std::move(scale), e};
   }
 
   AlgebraicContext* context_ = nullptr;
-  RationalPolynomial p_;
+  IntegerPolynomial p_;
+  Integer scale_ = 1;
   int e_ = 0;
 };
 
@@ -90,14 +99,11 @@ CheckedAlgebraicPoint checked_point(const AlgebraicPointData& data, const std::s
   auto [root, why] = IsolatedRoot::make(RationalPolynomial::from_integers(data.polynomial), data.lower, data.upper);
   if (!root) fail(what + ": " + why);
   CheckedAlgebraicPoint p;
-  p.context = std::make_unique<AlgebraicContext>(AlgebraicContext{std::move(*root), {}, 0});
+  p.context = std::make_unique<AlgebraicContext>(AlgebraicContext{std::move(*root), IntegerPolynomial(data.denominator), 0});
   AlgebraicContext* c = p.context.get();
-  c->denominator = remainder(RationalPolynomial::from_integers(data.denominator), c->root.polynomial());
   c->denominator_sign = c->root.sign(c->denominator);
   if (c->denominator_sign == 0) fail(what + ": the denominator vanishes at the root");
-  const auto coordinate = [&](std::size_t k) {
-    return AlgebraicValue(c, RationalPolynomial::from_integers(data.numerators[k]), 1);
-  };
+  const auto coordinate = [&](std::size_t k) { return AlgebraicValue(c, IntegerPolynomial(data.numerators[k]), 1, 1); };
   p.x = {coordinate(0), coordinate(1), coordinate(2)};
   // The decimals are for people, but the file claims them: each within 10^-30 of its coordinate.
   static const Rational tolerance(Integer(1), Integer("1" + std::string(30, '0')));

@@ -1,5 +1,7 @@
 #include "graph/rational_polynomial.h"
 
+#include "graph/dyadic_interval.h"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -104,13 +106,27 @@ std::size_t sign_changes(const std::vector<RationalPolynomial>& sturm, const Rat
   std::size_t changes = 0;
   int last = 0;
   for (const RationalPolynomial& p : sturm) {
-    int s = sign(p(t));
+    // A positive multiple with integer coefficients has the same sign, without a gcd per Horner step.
+    const int s = sign_at(IntegerPolynomial::positive_multiple(p), t);
     if (s == 0) continue;
     if (last != 0 && s != last) ++changes;
     last = s;
   }
   return changes;
 }
+
+Rational quotient(const Integer& n, const Integer& d) {
+  Rational q(n, d);
+  q.canonicalize();
+  return q;
+}
+
+long bit_length(const Integer& x) { return x == 0 ? 0 : static_cast<long>(mpz_sizeinbase(x.get_mpz_t(), 2)); }
+
+// Bisections a sign may spend on its interval bound before the exact route decides it (each halves the
+// interval; the refinement is kept for later signs), and the largest extra precision of a bound.
+constexpr long bisection_budget = 256;
+constexpr long largest_extra_bits = 1024;
 
 }  // namespace
 
@@ -119,15 +135,24 @@ std::size_t count_real_roots(const std::vector<RationalPolynomial>& sturm, const
   return sign_changes(sturm, a) - sign_changes(sturm, b);
 }
 
-IsolatedRoot::IsolatedRoot(RationalPolynomial m, Rational lower, Rational upper)
-    : m_(std::move(m)), lower_(std::move(lower)), upper_(std::move(upper)), sign_at_lower_(regrasp::sign(m_(lower_))) {}
+IsolatedRoot::IsolatedRoot(RationalPolynomial m, const Rational& lower, const Rational& upper)
+    : m_(std::move(m)), m_integer_(IntegerPolynomial::positive_multiple(m_)) {
+  mpz_lcm(d_.get_mpz_t(), lower.get_den_mpz_t(), upper.get_den_mpz_t());
+  lower_ = lower.get_num() * (d_ / lower.get_den());
+  upper_ = upper.get_num() * (d_ / upper.get_den());
+  sign_at_lower_ = sign_at(m_integer_, lower_, d_);
+}
+
+Rational IsolatedRoot::lower() const { return quotient(lower_, d_); }
+Rational IsolatedRoot::upper() const { return quotient(upper_, d_); }
 
 std::pair<std::optional<IsolatedRoot>, std::string> IsolatedRoot::make(const RationalPolynomial& polynomial,
                                                                        const Rational& lower, const Rational& upper) {
   if (polynomial.degree() < 1) return {std::nullopt, "the polynomial has degree < 1"};
   if (!(lower < upper)) return {std::nullopt, "the interval is empty (lower >= upper)"};
-  if (polynomial(lower) == 0) return {std::nullopt, "the polynomial vanishes at lower"};
-  if (polynomial(upper) == 0) return {std::nullopt, "the polynomial vanishes at upper"};
+  const IntegerPolynomial m = IntegerPolynomial::positive_multiple(polynomial);
+  if (sign_at(m, lower) == 0) return {std::nullopt, "the polynomial vanishes at lower"};
+  if (sign_at(m, upper) == 0) return {std::nullopt, "the polynomial vanishes at upper"};
   if (gcd(polynomial, polynomial.derivative()).degree() > 0) return {std::nullopt, "the polynomial is not square-free"};
   const std::size_t roots = count_real_roots(sturm_sequence(polynomial), lower, upper);
   if (roots != 1)
@@ -136,38 +161,71 @@ std::pair<std::optional<IsolatedRoot>, std::string> IsolatedRoot::make(const Rat
 }
 
 void IsolatedRoot::bisect() {
-  const Rational mid = (lower_ + upper_) / 2;
-  const int s = regrasp::sign(m_(mid));
+  // (lower + upper) / 2 over the doubled common denominator.
+  Integer mid = lower_ + upper_;
+  lower_ *= 2;
+  upper_ *= 2;
+  d_ *= 2;
+  ++bisections_;
+  const int s = sign_at(m_integer_, mid, d_);
   if (s == 0) {
-    exact_ = mid;
+    exact_ = quotient(mid, d_);
   } else if (s == sign_at_lower_) {
-    lower_ = mid;  // a simple root is the only sign change in the interval
+    lower_ = std::move(mid);  // a simple root is the only sign change in the interval
   } else {
-    upper_ = mid;
+    upper_ = std::move(mid);
   }
 }
 
-int IsolatedRoot::sign(const RationalPolynomial& p) {
+int IsolatedRoot::bounded_sign(const IntegerPolynomial& p, long extra) const {
+  // α's enclosure rounded outwards 32 bits below the interval's width; p's Horner scheme `extra` bits beyond.
+  const long bits = std::max(0L, bit_length(d_) - bit_length(upper_ - lower_)) + 32;
+  return evaluate(p, DyadicInterval::enclosing(lower_, upper_, d_, bits), bits + extra).sign();
+}
+
+int IsolatedRoot::sign(const IntegerPolynomial& p) {
+  if (p.is_zero()) return 0;
+  if (exact_) return sign_at(p, *exact_);
+  // Every value of p on the closed interval has the bound's sign, α's among them: a proof. The bound fails
+  // near a zero of p; then p(α) = 0 when m divides p, else the interval shrinks and the bound sharpens.
+  bool divisible_tested = false;
+  for (long extra = 64;; extra *= 2) {
+    if (const int s = bounded_sign(p, extra); s != 0) return s;
+    if (!divisible_tested) {
+      if (pseudo_remainder(p, m_integer_).is_zero()) return 0;
+      divisible_tested = true;
+    }
+    if (bisections_ >= bisection_budget || extra >= largest_extra_bits) break;
+    for (int i = 0; i < 32 && !exact_ && bisections_ < bisection_budget; ++i) bisect();
+    if (exact_) return sign_at(p, *exact_);
+  }
+  // A zero of p at α on a factor of a reducible m, or p(α) too small for the budget.
+  return sign_by_sturm(p.to_rational());
+}
+
+int IsolatedRoot::sign_by_sturm(const RationalPolynomial& p) {
   if (exact_) return regrasp::sign(p(*exact_));
   const RationalPolynomial r = remainder(p, m_);
   if (r.is_zero()) return 0;
   // Every root of g = gcd(r, m) is a root of m, and α is m's only root in the interval.
   const RationalPolynomial g = gcd(r, m_);
-  if (g.degree() > 0 && count_real_roots(sturm_sequence(g), lower_, upper_) > 0) return 0;
+  if (g.degree() > 0 && count_real_roots(sturm_sequence(g), lower(), upper()) > 0) return 0;
   const std::vector<RationalPolynomial> sturm = sturm_sequence(r);
+  const IntegerPolynomial r_integer = IntegerPolynomial::positive_multiple(r);
   // r(α) != 0: once the interval is small enough r has no root in it, and its sign there is r(α)'s.
   for (;;) {
     if (exact_) return regrasp::sign(r(*exact_));
-    const int at_lower = regrasp::sign(r(lower_));
-    if (at_lower != 0 && r(upper_) != 0 && count_real_roots(sturm, lower_, upper_) == 0) return at_lower;
+    const int at_lower = sign_at(r_integer, lower_, d_);
+    if (at_lower != 0 && sign_at(r_integer, upper_, d_) != 0 && count_real_roots(sturm, lower(), upper()) == 0)
+      return at_lower;
     bisect();
   }
 }
 
 std::pair<Rational, Rational> IsolatedRoot::interval(const Rational& width) {
-  while (!exact_ && upper_ - lower_ > width) bisect();
+  while (!exact_ && quotient(upper_ - lower_, d_) > width) bisect();
   if (exact_) return {*exact_, *exact_};
-  return {lower_, upper_};
+  return {lower(), upper()};
 }
 
 }  // namespace regrasp

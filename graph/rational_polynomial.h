@@ -6,6 +6,7 @@
 // algebraic kernel using nothing but rational arithmetic (papers/graph-check.md §2).
 
 #include "core/rational.h"
+#include "graph/integer_polynomial.h"
 
 #include <cstddef>
 #include <optional>
@@ -59,27 +60,38 @@ std::size_t count_real_roots(const std::vector<RationalPolynomial>& sturm, const
 // α, the only root of `polynomial` in (lower, upper), as AlgebraicPointData describes it. Validated by
 // make(): the polynomial is square-free with degree >= 1, lower < upper, neither is a root, and Sturm
 // counts exactly one root between them. sign() refines the interval by bisection (hence not const-safe
-// across threads).
+// across threads); the refinement is kept for later signs.
 class IsolatedRoot {
  public:
   // The root, or why the data do not describe one (a phrase for a message).
   static std::pair<std::optional<IsolatedRoot>, std::string> make(const RationalPolynomial& polynomial,
                                                                   const Rational& lower, const Rational& upper);
 
-  // The exact sign of p(α): p is reduced modulo the polynomial; p(α) = 0 iff gcd(p, polynomial) has a
-  // root in the interval; otherwise bisection until p has no root in the closed interval.
-  int sign(const RationalPolynomial& p);
+  // The exact sign of p(α). Proven by an exact dyadic interval bound of p over the isolating interval when
+  // it excludes 0 (the interval is refined by bisection, within a budget); p(α) = 0 when the polynomial
+  // divides p; otherwise decided by sign_by_sturm.
+  int sign(const IntegerPolynomial& p);
+  int sign(const RationalPolynomial& p) { return sign(IntegerPolynomial::positive_multiple(p)); }
+  // The same sign by exact algebra alone: p is reduced modulo the polynomial; p(α) = 0 iff gcd(p, polynomial)
+  // has a root in the interval; otherwise bisection until p has no root in the closed interval.
+  int sign_by_sturm(const RationalPolynomial& p);
   // A rational interval of width <= `width` containing α (α itself when it was found to be rational).
   std::pair<Rational, Rational> interval(const Rational& width);
   const RationalPolynomial& polynomial() const { return m_; }
 
  private:
-  IsolatedRoot(RationalPolynomial m, Rational lower, Rational upper);
+  IsolatedRoot(RationalPolynomial m, const Rational& lower, const Rational& upper);
   void bisect();
+  // The sign of p on the closed interval by a dyadic bound with `extra` bits beyond its width, or 0.
+  int bounded_sign(const IntegerPolynomial& p, long extra) const;
+  Rational lower() const;
+  Rational upper() const;
 
   RationalPolynomial m_;
-  Rational lower_, upper_;
+  IntegerPolynomial m_integer_;  // a positive multiple of m_
+  Integer lower_, upper_, d_;    // α in (lower_ / d_, upper_ / d_): bisection in integers
   int sign_at_lower_ = 0;
+  long bisections_ = 0;
   std::optional<Rational> exact_;  // set when a bisection point is the root
 };
 
