@@ -27,6 +27,22 @@ DyadicInterval DyadicInterval::enclosing(const Integer& lower, const Integer& up
   return {std::move(lo), std::move(hi), -bits};
 }
 
+namespace {
+
+Rational times_power_of_two(const Integer& x, long exponent) {
+  Rational r(x);
+  if (exponent >= 0)
+    mpq_mul_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(exponent));
+  else
+    mpq_div_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(-exponent));
+  return r;
+}
+
+}  // namespace
+
+Rational DyadicInterval::lower() const { return times_power_of_two(lo_, exponent_); }
+Rational DyadicInterval::upper() const { return times_power_of_two(hi_, exponent_); }
+
 int DyadicInterval::sign() const {
   if (sgn(lo_) > 0) return 1;
   if (sgn(hi_) < 0) return -1;

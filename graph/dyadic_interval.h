@@ -20,6 +20,8 @@ class DyadicInterval {
   // Precondition: d > 0, lower <= upper.
   static DyadicInterval enclosing(const Integer& lower, const Integer& upper, const Integer& d, long bits);
 
+  Rational lower() const;
+  Rational upper() const;
   // +1 when every element is > 0, -1 when every element is < 0, 0 when it contains 0.
   int sign() const;
   // A superset whose endpoints have at most `bits` significant bits.

@@ -261,6 +261,38 @@ TEST(GraphCheckPieces, CornerConeTangentToAFacePlane) {
   expect_failure(f.checker.piece_failure(piece, rational), "are not parallel");
 }
 
+// The corner tangency again, with z = α^3/4 = α/2: the point's equations (on the chamfer plane, on the
+// cone) now hold at α = √2 only, not identically in α. With m = x^2 - 2 they are multiples of m; with the
+// reducible m = (x^2 - 2)(x^2 + 2x - 15) they are not, and the checker's signs take the gcd/Sturm route
+// (also on an interval from a rational 2^-150 below √2 to 2). The point moved off the cone still fails.
+TEST(GraphCheckPieces, TangencyWhereTheEquationsHoldOnlyAtTheRoot) {
+  Frustum f;
+  const std::vector<Factor> piece{{f.base, '+'}, {f.chamfer, '-'}};
+  for (const std::vector<Integer>& m : {ints({-2, 0, 1}), ints({30, -4, -17, 2, 1})}) {
+    SCOPED_TRACE(m.size());
+    PieceCertificate c = certificate("+-", CellStatus::touching);
+    c.algebraic_point = at_sqrt2(
+        {ints({100, 6}), ints({100, 8}), ints({0, 0, 0, 25})}, 100,
+        {"1.084852813742385702928101323453", "1.113137084989847603904135097937", "0.707106781186547524400844362105"});
+    c.algebraic_point->polynomial = m;
+    c.tangency = std::array<std::size_t, 2>{0, 1};
+    EXPECT_EQ(f.checker.piece_failure(piece, c), std::nullopt);
+    PieceCertificate tight = c;
+    Integer root = Integer(2) << 300;
+    mpz_sqrt(root.get_mpz_t(), root.get_mpz_t());  // floor(√2 2^150)
+    tight.algebraic_point->lower = Rational(root, Integer(1) << 150);
+    tight.algebraic_point->lower.canonicalize();
+    EXPECT_EQ(f.checker.piece_failure(piece, tight), std::nullopt);
+    PieceCertificate off = c;
+    off.algebraic_point->numerators[0] = ints({108, 6});  // x + 4/50, y - 3/50 stays on the chamfer plane
+    off.algebraic_point->numerators[1] = ints({94, 8});
+    off.algebraic_point->decimals = {"1.164852813742385702928101323453", "1.053137084989847603904135097937",
+                                     "0.707106781186547524400844362105"};
+    expect_failure(f.checker.piece_failure(piece, off),
+                   "algebraic point is not in factor 0 (face " + std::to_string(f.base) + ", side +)");
+  }
+}
+
 // ---------------------------------------------------------------- whole graphs
 
 namespace {
