@@ -1360,8 +1360,8 @@ struct CellWork {
   }
 
   // The critical points in C of c·x on the curves of two surfaces of two faces (a box extreme that is
-  // not a vertex is one, papers §6.5); false when a system is positive-dimensional and its curve does
-  // not split into rational plane sections that settle it (split_extremes). Pairs meeting in
+  // not a vertex is one, papers §6.5); false when a system is positive-dimensional. A pair whose curve
+  // splits into rational plane sections is solved section by section (split_extremes). Pairs meeting in
   // lines only (two plane pairs, a shared apex, a shared face edge or plane) are skipped: c·x is linear
   // on a line, so its extremes there are vertices.
   bool critical_extremes(const Vec3q& c) {
@@ -1376,10 +1376,14 @@ struct CellWork {
         if (planes || faces.structural_pair(sa.surface, sb.surface) || faces.common_apex(sa.surface, sb.surface) ||
             !may_meet({&sa, &sb}) || share_component(sa.surface.q, sb.surface.q))
           continue;
+        if (split(a, b)) {  // the sections' systems have degree ≤ 4, the pair's up to 8
+          if (!split_extremes(c, a, b)) return false;
+          continue;
+        }
         try {
           keep_extremes(critical_points(c, sa.surface.q, sb.surface.q));
         } catch (const PositiveDimensional&) {
-          if (!split_extremes(c, a, b)) return false;
+          return false;
         }
       }
     return true;
