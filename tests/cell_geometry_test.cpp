@@ -418,15 +418,16 @@ TEST(CellGeometry, TruncatedTetrahedronBoxesAreExactSymmetricAndHoldTheSampledCe
 // An exact rotation of the octahedron (mirror planes no longer normal to the axes) keeps each cell's
 // vertex count; its boxes are exact too and lie between the moved faceted cells.
 TEST(CellGeometry, RotatedOctahedronKeepsTheVertexCount) {
-  const ObjectCells& o = object_cells("octahedron.off");
+  const Polyhedron p = regrasp::testing::bundled_object("octahedron.off");
+  const Rational mu(1, 5);
+  const Combo c = enumerate_combos(face_normals(p), mu).front();  // faces keep their ids under `moved`
+  const CellGeometry g = AlgebraicPieceDecider(p, mu).focus_cell_geometry(c, decide_pieces(p, mu, c).status);
   RigidMotion motion;
   motion.rotation = quaternion_rotation(1, 2, 3, 4);
   motion.translation = {Rational(1, 3), Rational(0), Rational(-1, 2)};
-  const Polyhedron q = moved(o.p, motion);
-  const Rational mu(1, 5);
-  const Combo& c = o.combos[0];  // faces keep their ids under `moved`
+  const Polyhedron q = moved(p, motion);
   const CellGeometry h = AlgebraicPieceDecider(q, mu).focus_cell_geometry(c, decide_pieces(q, mu, c).status);
-  EXPECT_EQ(h.vertices.size(), o.cells[0].vertices.size());
+  EXPECT_EQ(h.vertices.size(), g.vertices.size());
   for (int k = 0; k < 3; ++k) EXPECT_TRUE(h.box_tight[k]) << k;
   expect_vertices_on_the_boundary(q, mu, c, h);
   expect_box_between_faceted_cells(q, mu, c, h);

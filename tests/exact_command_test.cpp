@@ -112,6 +112,8 @@ void expect_geometry_passes_the_checker(const std::string& name) {
       if (!cell.contains("geometry")) continue;
       ++with_geometry;
       EXPECT_GE(cell["geometry"]["vertices"].size(), 4u);
+      // Its cones share conics in planes normal to the axes (papers/exact-method.md §6.5): still exact.
+      if (name == "octahedron.off") EXPECT_EQ(cell["geometry"]["box_tight"], nlohmann::json({true, true, true}));
     }
     EXPECT_GT(with_geometry, 0u);
     if (name == "tetrahedron.off") {
@@ -138,6 +140,8 @@ void expect_geometry_passes_the_checker(const std::string& name) {
 TEST(ExactCommand, GeometryPassesTheCheckerOnTheTetrahedron) { expect_geometry_passes_the_checker("tetrahedron.off"); }
 // 4 interior cells, 44 vertices (8 and 14 each); the checker's Sturm tests take most of the time.
 TEST(ExactCommand, GeometryPassesTheCheckerOnPaperA14) { expect_geometry_passes_the_checker("paper-a-14.off"); }
+// 2 cells, 56 vertices each; about 13 s CPU.
+TEST(ExactCommand, GeometryPassesTheCheckerOnTheOctahedron) { expect_geometry_passes_the_checker("octahedron.off"); }
 
 TEST(ExactCommand, ExactOptionsNeedTheExactMethod) {
   const auto dir = scratch_directory("exact-command");
