@@ -38,18 +38,6 @@ std::vector<Vec3q> ring_generators(const Vec3q& normal, double rho, std::size_t 
   return out;
 }
 
-// Facet k through generators k and k+1, oriented towards N.
-std::vector<Vec3q> facets_of(const std::vector<Vec3q>& generators, const Vec3q& normal) {
-  std::vector<Vec3q> out;
-  for (std::size_t k = 0; k < generators.size(); ++k) {
-    Vec3q f = cross(generators[k], generators[(k + 1) % generators.size()]);
-    if (f == Vec3q{}) return {};  // coincident generators: not a pyramid
-    f = primitive_vector(f);
-    out.push_back(sgn(dot(f, normal)) < 0 ? -f : f);
-  }
-  return out;
-}
-
 }  // namespace
 
 Vec3q primitive_vector(const Vec3q& v) {
@@ -60,6 +48,17 @@ Vec3q primitive_vector(const Vec3q& v) {
   mpz_gcd(g.get_mpz_t(), x.get_mpz_t(), y.get_mpz_t());
   mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), z.get_mpz_t());
   return {Rational(x / g), Rational(y / g), Rational(z / g)};
+}
+
+std::vector<Vec3q> pyramid_facet_normals(const std::vector<Vec3q>& generators, const Vec3q& normal) {
+  std::vector<Vec3q> out;
+  for (std::size_t k = 0; k < generators.size(); ++k) {
+    Vec3q f = cross(generators[k], generators[(k + 1) % generators.size()]);
+    if (f == Vec3q{}) return {};  // coincident generators: not a pyramid
+    f = primitive_vector(f);
+    out.push_back(sgn(dot(f, normal)) < 0 ? -f : f);
+  }
+  return out;
 }
 
 const char* to_string(PyramidKind kind) { return kind == PyramidKind::inner ? "inner" : "outer"; }
@@ -98,7 +97,7 @@ FacetedPyramid faceted_pyramid(const Vec3q& normal, const Rational& mu, std::siz
   for (double margin = 0x1p-20; margin < 0.5; margin *= 2) {
     const double rho = kind == PyramidKind::inner ? tan_theta * (1 - margin) : circumscribed * (1 + margin);
     FacetedPyramid p{kind, ring_generators(normal, rho, facets), {}};
-    p.facet_normals = facets_of(p.generators, normal);
+    p.facet_normals = pyramid_facet_normals(p.generators, normal);
     if (verify_pyramid(p, normal, mu)) return p;
   }
   throw std::logic_error("faceted_pyramid: no verified pyramid for mu = " + to_string(mu));

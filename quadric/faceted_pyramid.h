@@ -30,6 +30,10 @@ struct FacetedPyramid {
 // The primitive integer vector along a non-zero rational vector.
 Vec3q primitive_vector(const Vec3q& v);
 
+// Facet k through generators k and k+1 (mod m), primitive, oriented towards N; empty when two consecutive
+// generators are parallel (no pyramid).
+std::vector<Vec3q> pyramid_facet_normals(const std::vector<Vec3q>& generators, const Vec3q& normal);
+
 bool in_friction_cone(const Vec3q& d, const Vec3q& normal, const Rational& mu);
 bool halfspace_contains_friction_cone(const Vec3q& f, const Vec3q& normal, const Rational& mu);
 

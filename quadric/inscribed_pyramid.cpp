@@ -100,10 +100,7 @@ FacetedPyramid inscribed_pyramid(const Polyhedron& polyhedron, std::size_t face,
 
   FacetedPyramid p{PyramidKind::inner, {}, {}};
   for (std::size_t i : hull) p.generators.push_back(primitive_vector(N + points[i].x() * u + points[i].y() * w));
-  for (std::size_t k = 0; k < p.generators.size(); ++k) {
-    const Vec3q fn = primitive_vector(cross(p.generators[k], p.generators[(k + 1) % p.generators.size()]));
-    p.facet_normals.push_back(sgn(dot(fn, N)) < 0 ? -fn : fn);
-  }
+  p.facet_normals = pyramid_facet_normals(p.generators, N);
   if (!verify_pyramid(p, N, mu)) throw std::logic_error("inscribed_pyramid: the construction failed its check");
   return p;
 }
