@@ -1,6 +1,6 @@
 #include "core/convex_hull.h"
 
-#include "core/input_error.h"
+#include "core/errors.h"
 #include "core/make_polyhedron.h"
 
 #include <CGAL/Simple_cartesian.h>

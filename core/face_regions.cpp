@@ -1,7 +1,7 @@
 #include "core/face_regions.h"
 
 #include "core/face_geometry.h"
-#include "core/input_error.h"
+#include "core/errors.h"
 
 #include <stdexcept>
 #include <string>

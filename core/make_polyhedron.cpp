@@ -2,7 +2,7 @@
 
 #include "core/face_crossing.h"
 #include "core/face_geometry.h"
-#include "core/input_error.h"
+#include "core/errors.h"
 #include "core/merge_coplanar_facets.h"
 #include "core/point_order.h"
 

@@ -1,7 +1,7 @@
 // Wavefront OBJ: "v x y z [w]" or "v x y z r g b", "f" with "i", "i/t", "i//n" or "i/t/n" items
 // (1-based, negative = relative to the last vertex); texture, normal, group, smoothing and material
 // statements are ignored, any other statement is an error. '#' comments, '\' continues a line.
-#include "core/input_error.h"
+#include "core/errors.h"
 #include "core/read_mesh.h"
 #include "core/text_lines.h"
 

@@ -1,6 +1,6 @@
 // OFF: "OFF", the counts "vertices faces [edges]" (on the header line or the next), one vertex
 // "x y z" per line, one face "k i_1 .. i_k [r g b [a]]" per line; '#' starts a comment.
-#include "core/input_error.h"
+#include "core/errors.h"
 #include "core/read_mesh.h"
 #include "core/text_lines.h"
 

@@ -1,6 +1,6 @@
 #include "core/read_polyhedron.h"
 
-#include "core/input_error.h"
+#include "core/errors.h"
 #include "core/read_mesh.h"
 
 #include <algorithm>

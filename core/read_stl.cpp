@@ -1,7 +1,7 @@
 // STL, ASCII ("solid", "facet normal", "outer loop", 3 x "vertex", "endloop", "endfacet",
 // "endsolid") or binary (80-byte header, little-endian triangle count, 50-byte records).
 // Binary floats are converted exactly; ASCII numbers are read exactly from their text.
-#include "core/input_error.h"
+#include "core/errors.h"
 #include "core/point_order.h"
 #include "core/read_mesh.h"
 #include "core/text_lines.h"

@@ -2,7 +2,7 @@
 // papers/sampling-region.md; every bound is exact rational arithmetic, doubles only choose certificates.
 #include "core/sampling_region.h"
 
-#include "core/input_error.h"
+#include "core/errors.h"
 #include "core/spanning_margin.h"
 
 #include <tbb/parallel_for.h>

@@ -1,6 +1,6 @@
 #include "core/text_lines.h"
 
-#include "core/input_error.h"
+#include "core/errors.h"
 
 #include <cctype>
 #include <charconv>

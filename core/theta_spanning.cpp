@@ -2,7 +2,7 @@
 // filter in front and an exact test in Q(sqrt x, sqrt y) (CGAL's nested Sqrt_extension) behind it.
 #include "core/theta_spanning.h"
 
-#include "core/input_error.h"
+#include "core/errors.h"
 #include "core/tetrahedron_facets.h"
 
 #include <CGAL/Interval_nt.h>

@@ -1,6 +1,6 @@
 #include "core/union_volume.h"
 
-#include "core/input_error.h"
+#include "core/errors.h"
 
 namespace regrasp {
 namespace {

@@ -3,15 +3,15 @@
 #include "graph/exact_builder.h"
 
 #include "core/progress.h"
+#include "core/stopwatch.h"
 #include "core/union_volume.h"
-#include "quadric/algebraic_decision.h"
-#include "quadric/pair_separation.h"
+#include "quadric/certificates/pair_certificate.h"
+#include "quadric/decision/algebraic_decision.h"
 
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -20,35 +20,6 @@
 
 namespace regrasp {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-
-// Sign patterns: bit k set puts face k of the cell or link on its below side (P-).
-Side side_of(unsigned pattern, std::size_t k) { return (pattern >> k) & 1u ? Side::below : Side::above; }
-
-template <std::size_t K>
-std::vector<PieceFace> piece_of(const std::array<std::size_t, K>& faces, unsigned pattern) {
-  std::vector<PieceFace> piece;
-  for (std::size_t k = 0; k < K; ++k) piece.push_back({faces[k], side_of(pattern, k)});
-  return piece;
-}
-
-template <std::size_t K>
-std::string sides_of(unsigned pattern) {
-  std::string sides;
-  for (std::size_t k = 0; k < K; ++k) sides += side_of(pattern, k) == Side::above ? '+' : '-';
-  return sides;
-}
-
-int rank(PieceStatus s) { return s == PieceStatus::interior ? 2 : s == PieceStatus::touching ? 1 : 0; }
-
-CellStatus cell_status(PieceStatus s) {
-  return s == PieceStatus::interior ? CellStatus::interior
-         : s == PieceStatus::touching ? CellStatus::touching
-                                      : CellStatus::empty;
-}
 
 // Piece decisions made, by what kind of piece and by the path that settled them.
 struct Counts {
@@ -61,7 +32,7 @@ struct Counts {
 };
 
 
-// Separating directions (quadric/pair_separation.h) of pairs of factors of two different faces, each
+// Separating directions (quadric/certificates/pair_certificate.h) of pairs of factors of two different faces, each
 // found on first use (a graph over a few combos of a large object needs few of the n² pairs).
 class PairSeparations {
  public:
@@ -202,7 +173,7 @@ CellResult decide_cell(const PieceDecider& decider, const PairSeparations& separ
   for (unsigned p = 0; p < 16; ++p) {
     PieceDecision d = decide_piece(decider, separations, piece_of(combo, p), c.counts.cell_pieces, c.counts);
     c.pieces[p] = d.status;
-    if (rank(d.status) > rank(c.status)) c.status = d.status;
+    c.status = strongest(c.status, d.status);
     if (d.status == PieceStatus::interior) c.interior_points.emplace_back(*d.point);
     if (d.status == PieceStatus::touching && !touching_point && d.point) touching_point = d.point;
     if (keep) c.decisions.push_back(std::move(d));
@@ -219,16 +190,6 @@ struct LinkResult {
   std::vector<PieceCertificate> pieces;
   Counts counts;
 };
-
-// The sub-pattern, over a cell's four faces, of a pattern over the link's five faces.
-unsigned sub_pattern(unsigned pattern, const std::array<std::size_t, 5>& link, const Combo& cell) {
-  unsigned out = 0;
-  for (std::size_t k = 0; k < 4; ++k) {
-    const std::size_t at = std::find(link.begin(), link.end(), cell[k]) - link.begin();
-    out |= ((pattern >> at) & 1u) << k;
-  }
-  return out;
-}
 
 // An empty sub-piece's dual certificate as one of the link piece: w = 0 for the fifth face keeps
 // sum w = 0, lies in every polar cone and adds max w·v = 0 to sigma.
@@ -301,7 +262,7 @@ LinkResult decide_link(const PieceDecider& decider, const PairSeparations& separ
       continue;
     }
     PieceDecision d = decide_piece(decider, separations, piece_of(faces, p), l.counts.link_pieces, l.counts);
-    if (rank(d.status) > rank(l.status)) l.status = d.status;
+    l.status = strongest(l.status, d.status);
     if (d.status == PieceStatus::interior) {
       l.witness = d.point;
       return l;
@@ -313,11 +274,11 @@ LinkResult decide_link(const PieceDecider& decider, const PairSeparations& separ
   if (keep)
     for (unsigned p = 0; p < 32; ++p) {
       if (decided[p]) {
-        l.pieces.push_back(piece_certificate(*decided[p], sides_of<5>(p)));
+        l.pieces.push_back(piece_certificate(*decided[p], sides_text(p, 5)));
         continue;
       }
       const std::size_t end = *pruning_end(p);
-      PieceCertificate c = piece_certificate(cells[end].decisions[sub_pattern(p, faces, combos[end])], sides_of<5>(p));
+      PieceCertificate c = piece_certificate(cells[end].decisions[sub_pattern(p, faces, combos[end])], sides_text(p, 5));
       c.dual = extend_dual(c.dual, combos[end], faces);
       l.pieces.push_back(std::move(c));
     }
@@ -329,7 +290,7 @@ LinkResult decide_link(const PieceDecider& decider, const PairSeparations& separ
 PieceCertificate piece_certificate(const PieceDecision& d, std::string sides) {
   PieceCertificate c;
   c.sides = std::move(sides);
-  c.status = cell_status(d.status);
+  c.status = d.status;
   c.point = d.point;
   c.algebraic_point = d.algebraic_point;
   if (d.certificate) c.dual = d.certificate->w;
@@ -350,7 +311,7 @@ SwitchingGraph build_exact(const Polyhedron& polyhedron, const Rational& mu, std
   g.method.parameters["certificates"] = flag(options.certificates);
   g.method.parameters["geometry"] = flag(options.geometry);
 
-  auto start = std::chrono::steady_clock::now();
+  Stopwatch start;
   const PieceDecider decider(polyhedron, mu, options.mode);
   const PairSeparations separations(polyhedron, mu);
   std::vector<UnionVolume> volumes;
@@ -369,18 +330,18 @@ SwitchingGraph build_exact(const Polyhedron& polyhedron, const Rational& mu, std
   for (std::size_t i = 0; i < combos.size(); ++i) {
     const CellResult& r = cells[i];
     Cell& c = g.cells[combos[i]];
-    c.status = cell_status(r.status);
+    c.status = r.status;
     c.witness = r.witness;
     c.components = r.components;
     if (options.certificates && r.status != PieceStatus::interior)
-      for (unsigned p = 0; p < 16; ++p) c.pieces.push_back(piece_certificate(r.decisions[p], sides_of<4>(p)));
+      for (unsigned p = 0; p < 16; ++p) c.pieces.push_back(piece_certificate(r.decisions[p], sides_text(p, 4)));
     counts.add(r.counts);
     disconnected += r.components > 1;
   }
-  g.timing["cells"] = seconds_since(start);
+  g.timing["cells"] = start.seconds();
 
   if (options.geometry) {
-    start = std::chrono::steady_clock::now();
+    start.restart();
     const AlgebraicPieceDecider algebraic(polyhedron, mu);
     std::vector<std::optional<CellGeometry>> geometry(combos.size());
     Progress progress("exact geometry", combos.size(), !options.progress);
@@ -389,11 +350,11 @@ SwitchingGraph build_exact(const Polyhedron& polyhedron, const Rational& mu, std
       progress.advance(1);
     });
     for (std::size_t i = 0; i < combos.size(); ++i) g.cells[combos[i]].geometry = std::move(geometry[i]);
-    g.timing["geometry"] = seconds_since(start);
+    g.timing["geometry"] = start.seconds();
   }
 
   // Candidate links: pairs of accepted cells sharing three faces, found through their shared triples.
-  start = std::chrono::steady_clock::now();
+  start.restart();
   auto accepted = [&](const CellResult& c) {
     return c.status == PieceStatus::interior || (options.include_touching && c.status == PieceStatus::touching);
   };
@@ -414,13 +375,13 @@ SwitchingGraph build_exact(const Polyhedron& polyhedron, const Rational& mu, std
   for (std::size_t l = 0; l < candidates.size(); ++l) {
     LinkResult& r = links[l];
     Link& link = g.links[make_link_key(combos[candidates[l].first], combos[candidates[l].second])];
-    link.status = cell_status(r.status);
+    link.status = r.status;
     link.witness = r.witness;
     link.pieces = std::move(r.pieces);
     counts.add(r.counts);
     reused += r.by_reuse;
   }
-  g.timing["links"] = seconds_since(start);
+  g.timing["links"] = start.seconds();
 
   g.combos = std::move(combos);
   update_counts(g);

@@ -12,7 +12,7 @@
 #include "core/combos.h"
 #include "core/polyhedron.h"
 #include "graph/switching_graph.h"
-#include "quadric/piece_decision.h"
+#include "quadric/decision/piece_decision.h"
 
 #include <vector>
 

@@ -1,32 +1,20 @@
 // Faceted cells and links: piece LPs over sign patterns, with pruning and witness reuse for links.
 #include "graph/faceted_builder.h"
 
-#include "quadric/faceted_volume.h"
-#include "quadric/piece_lp.h"
+#include "core/stopwatch.h"
+#include "quadric/faceted/faceted_volume.h"
+#include "quadric/faceted/piece_lp.h"
 
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <chrono>
 #include <map>
 #include <optional>
 
 namespace regrasp {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-
-Side side_of(unsigned pattern, std::size_t k) { return (pattern >> k) & 1u ? Side::below : Side::above; }
-
-CellStatus cell_status(PieceStatus s) {
-  return s == PieceStatus::interior ? CellStatus::interior
-         : s == PieceStatus::touching ? CellStatus::touching
-                                      : CellStatus::empty;
-}
 
 // A decided cell or link, with what the link pass needs: each piece's status once solved.
 struct Decision {
@@ -59,16 +47,6 @@ Decision decide(const FacetedUnionVolumes& volumes, const std::array<std::size_t
     if (d.status == PieceStatus::interior) break;
   }
   return d;
-}
-
-// The sub-pattern, over a cell's four faces, of a pattern over the link's five faces.
-unsigned sub_pattern(unsigned pattern, const std::array<std::size_t, 5>& link, const Combo& cell) {
-  unsigned out = 0;
-  for (std::size_t k = 0; k < 4; ++k) {
-    const std::size_t at = std::find(link.begin(), link.end(), cell[k]) - link.begin();
-    out |= ((pattern >> at) & 1u) << k;
-  }
-  return out;
 }
 
 // The pattern of a piece whose faceted volumes all hold `x` strictly (bit k set: face k below), if any.
@@ -117,7 +95,7 @@ SwitchingGraph build_faceted(const Polyhedron& polyhedron, const Rational& mu, s
   g.method.name = "faceted";
   g.method.parameters["facets"] = static_cast<std::uint64_t>(options.facets);
   g.method.parameters["side"] = std::string(to_string(options.side));
-  auto start = std::chrono::steady_clock::now();
+  Stopwatch start;
   const FacetedUnionVolumes volumes(polyhedron, mu, options.facets, options.side);
 
   std::vector<Decision> cells(combos.size());
@@ -142,14 +120,14 @@ SwitchingGraph build_faceted(const Polyhedron& polyhedron, const Rational& mu, s
   std::uint64_t lps = 0;
   for (std::size_t i = 0; i < combos.size(); ++i) {
     Cell& c = g.cells[combos[i]];
-    c.status = cell_status(cells[i].status);
+    c.status = cells[i].status;
     c.witness = cells[i].witness;
     lps += cells[i].lps;
   }
-  g.timing["cells"] = seconds_since(start);
+  g.timing["cells"] = start.seconds();
 
   // Candidate links: pairs of non-empty cells sharing three faces, found through their shared triples.
-  start = std::chrono::steady_clock::now();
+  start.restart();
   std::vector<bool> keep(combos.size());
   for (std::size_t i = 0; i < combos.size(); ++i) keep[i] = cells[i].status != PieceStatus::empty;
   const std::vector<std::pair<std::size_t, std::size_t>> candidates = three_face_pairs(combos, keep);
@@ -201,11 +179,11 @@ SwitchingGraph build_faceted(const Polyhedron& polyhedron, const Rational& mu, s
   });
   for (std::size_t l = 0; l < candidates.size(); ++l) {
     Link& link = g.links[make_link_key(combos[candidates[l].first], combos[candidates[l].second])];
-    link.status = cell_status(links[l].status);
+    link.status = links[l].status;
     link.witness = links[l].witness;
     lps += links[l].lps;
   }
-  g.timing["links"] = seconds_since(start);
+  g.timing["links"] = start.seconds();
 
   g.combos = std::move(combos);
   update_counts(g);

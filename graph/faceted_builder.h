@@ -10,7 +10,7 @@
 #include "core/polyhedron.h"
 #include "core/progress.h"
 #include "graph/switching_graph.h"
-#include "quadric/faceted_pyramid.h"
+#include "quadric/faceted/faceted_pyramid.h"
 
 #include <cstddef>
 #include <vector>

@@ -1,6 +1,6 @@
 #include "graph/graph_json.h"
 
-#include "core/input_error.h"
+#include "core/errors.h"
 
 #include <nlohmann/json.hpp>
 
@@ -203,7 +203,7 @@ class Reader {
 
   CellStatus status(const json& v, const std::string& where) const {
     std::string t = text(v, where);
-    std::optional<CellStatus> s = parse_cell_status(t);
+    std::optional<CellStatus> s = parse_piece_status(t);
     if (!s) fail(where, "unknown status '" + t + "' (expected interior, touching or empty)");
     return *s;
   }

@@ -1,6 +1,7 @@
 #include "graph/sampling_builder.h"
 
-#include "core/input_error.h"
+#include "core/errors.h"
+#include "core/stopwatch.h"
 #include "core/union_volume.h"
 
 #include <tbb/enumerable_thread_specific.h>
@@ -8,7 +9,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <chrono>
 #include <limits>
 #include <random>
 
@@ -16,10 +16,7 @@ namespace regrasp {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
-
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 // seed_seq's mixing and mt19937_64's seeding from it are specified by the C++ standard, and the double
 // is built from the top 53 bits by hand: the sequence is the same with every standard library.
@@ -222,16 +219,16 @@ SwitchingGraph build_by_sampling(const Polyhedron& polyhedron, const Rational& m
   SwitchingGraph g;
   g.mu = mu;
 
-  Clock::time_point start = Clock::now();
+  Stopwatch start;
   std::vector<UnionVolume> volumes;
   volumes.reserve(n);
   for (std::size_t f = 0; f < n; ++f) volumes.emplace_back(polyhedron, f, mu);
   ComboIndex combo_index(combos, n);
   LinkIndex link_index(combos);
-  g.timing["union_volumes"] = seconds_since(start);
+  g.timing["union_volumes"] = start.seconds();
 
   // Draw and classify every sample, chunk by chunk; the witness of an item is its first sample overall.
-  start = Clock::now();
+  start.restart();
   const Vec3d lo = convert<double>(options.region.lo, [](const Rational& q) { return q.get_d(); });
   const Vec3d hi = convert<double>(options.region.hi, [](const Rational& q) { return q.get_d(); });
   std::vector<Vec3d> points(samples);
@@ -251,7 +248,7 @@ SwitchingGraph build_by_sampling(const Polyhedron& polyhedron, const Rational& m
       if (link_witness[id] == none) link_witness[id] = s;
     exact_tests += chunk.exact_tests;
   }
-  g.timing["sampling"] = seconds_since(start);
+  g.timing["sampling"] = start.seconds();
 
   // A sample proves a cell or link interior; what no sample hit stays unclassified.
   for (std::uint32_t c = 0; c < combos.size(); ++c)

@@ -4,22 +4,6 @@
 #include <iterator>
 
 namespace regrasp {
-
-const char* to_string(CellStatus status) {
-  switch (status) {
-    case CellStatus::interior: return "interior";
-    case CellStatus::touching: return "touching";
-    case CellStatus::empty: return "empty";
-  }
-  return "?";
-}
-
-std::optional<CellStatus> parse_cell_status(const std::string& text) {
-  for (CellStatus s : {CellStatus::interior, CellStatus::touching, CellStatus::empty})
-    if (text == to_string(s)) return s;
-  return std::nullopt;
-}
-
 namespace {
 
 std::size_t common_faces(const Combo& a, const Combo& b) {
@@ -81,22 +65,6 @@ void update_counts(SwitchingGraph& g) {
     g.stats[std::string("links_") + to_string(s)] =
         static_cast<std::uint64_t>(std::count_if(g.links.begin(), g.links.end(), has));
   }
-}
-
-AdjacencyGraph adjacency_graph(const SwitchingGraph& g, bool include_touching) {
-  auto accepted = [include_touching](CellStatus s) {
-    return s == CellStatus::interior || (include_touching && s == CellStatus::touching);
-  };
-  AdjacencyGraph graph;
-  std::map<Combo, AdjacencyGraph::vertex_descriptor> vertex;
-  for (const auto& [combo, cell] : g.cells)
-    if (accepted(cell.status)) vertex.emplace(combo, boost::add_vertex(AdjacencyVertex{combo}, graph));
-  for (const auto& [key, link] : g.links) {
-    if (!accepted(link.status)) continue;
-    auto a = vertex.find(key.first), b = vertex.find(key.second);
-    if (a != vertex.end() && b != vertex.end()) boost::add_edge(a->second, b->second, AdjacencyEdge{key}, graph);
-  }
-  return graph;
 }
 
 }  // namespace regrasp

@@ -3,11 +3,10 @@
 #pragma once
 
 #include "core/combos.h"
+#include "core/piece.h"
 #include "core/rational.h"
 #include "core/vec3.h"
-#include "quadric/algebraic_point_data.h"
-
-#include <boost/graph/adjacency_list.hpp>
+#include "core/algebraic_point_data.h"
 
 #include <array>
 #include <cstddef>
@@ -21,11 +20,8 @@
 
 namespace regrasp {
 
-// The exact classification of a focus cell or a link (SPEC §3).
-enum class CellStatus { interior, touching, empty };
-
-const char* to_string(CellStatus status);
-std::optional<CellStatus> parse_cell_status(const std::string& text);
+// The exact classification of a focus cell or a link (SPEC §3): that of its strongest piece.
+using CellStatus = PieceStatus;
 
 // Which object the graph belongs to: the file as named, its face count and the geometry hash.
 struct ObjectInfo {
@@ -112,19 +108,5 @@ const Link* find_link(const SwitchingGraph& g, const Combo& a, const Combo& b);
 // Method-specific counts (samples, tests, ...) are left as they are.
 void update_counts(SwitchingGraph& g);
 
-// The graph for search (Boost.Graph), in the spirit of OMPL's PlannerDataGraph: one vertex per cell
-// whose status is accepted, one edge per accepted link between two such vertices.
-struct AdjacencyVertex {
-  Combo combo;
-};
-struct AdjacencyEdge {
-  LinkKey link;
-};
-using AdjacencyGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, AdjacencyVertex,
-                                             AdjacencyEdge>;
-
-// Inputs: g; include_touching adds touching cells and links (SPEC §3 leaves them out by default).
-// Output: vertices in the order of g.cells, edges in the order of g.links.
-AdjacencyGraph adjacency_graph(const SwitchingGraph& g, bool include_touching = false);
 
 }  // namespace regrasp

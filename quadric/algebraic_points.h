@@ -11,7 +11,7 @@
 
 #include "core/rational.h"
 #include "core/vec3.h"
-#include "quadric/algebraic_point_data.h"
+#include "core/algebraic_point_data.h"
 #include "quadric/quadric.h"
 
 #include <array>

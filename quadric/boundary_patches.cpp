@@ -1,6 +1,6 @@
 #include "quadric/boundary_patches.h"
 
-#include "core/input_error.h"
+#include "core/errors.h"
 
 #include <string>
 

@@ -1,7 +1,7 @@
 // Inner point, outer dual certificate, exact verification, refinement of the facet count.
 #include "quadric/certificate_search.h"
 
-#include "quadric/piece_lp.h"
+#include "quadric/faceted/piece_lp.h"
 
 namespace regrasp {
 namespace {

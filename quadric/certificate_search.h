@@ -5,8 +5,8 @@
 // algebraic path; nothing is guessed.
 #pragma once
 
-#include "quadric/certificate.h"
-#include "quadric/faceted_volume.h"
+#include "quadric/certificates/certificate_check.h"
+#include "quadric/faceted/faceted_volume.h"
 
 #include <optional>
 #include <vector>

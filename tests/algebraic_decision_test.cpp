@@ -6,11 +6,11 @@
 #include "core/read_polyhedron.h"
 #include "core/rigid_motion.h"
 #include "core/union_volume.h"
-#include "quadric/algebraic_decision.h"
+#include "quadric/decision/algebraic_decision.h"
 #include "quadric/boundary_patches.h"
 #include "quadric/certificate_search.h"
-#include "quadric/inner_interior_point.h"
-#include "quadric/piece_lp.h"
+#include "quadric/certificates/inner_interior_point.h"
+#include "quadric/faceted/piece_lp.h"
 
 #include "tests/piece_support.h"
 

@@ -6,8 +6,8 @@
 #include "core/combos.h"
 #include "core/read_polyhedron.h"
 #include "core/union_volume.h"
-#include "quadric/inner_interior_point.h"
-#include "quadric/piece_decision.h"
+#include "quadric/certificates/inner_interior_point.h"
+#include "quadric/decision/piece_decision.h"
 
 #include "tests/piece_support.h"
 
@@ -49,7 +49,7 @@ TEST(AlgebraicInteriorWitness, CandidatesOnOneFlatSideOfThePiece) {
   EXPECT_TRUE(strictly_inside_all(p, mu, piece, inner->point));
 }
 
-// The inner faceted ladder alone (quadric/inner_interior_point.h) on cell and link pieces whose status the
+// The inner faceted ladder alone (quadric/certificates/inner_interior_point.h) on cell and link pieces whose status the
 // fast path proved with exact certificates: a point strictly inside every factor (UnionVolume::locate,
 // again here) on interior pieces, nothing on touching and empty ones. Those are tried up to ring 64 only
 // (inner ⊆ true holds at every ring; the full ladder costs ~1 s a piece, bench_inner_interior_point).

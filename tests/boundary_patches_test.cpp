@@ -4,7 +4,7 @@
 // algebraic points that the patches place exactly.
 #include "quadric/boundary_patches.h"
 
-#include "core/input_error.h"
+#include "core/errors.h"
 #include "core/make_polyhedron.h"
 #include "core/union_volume.h"
 #include "quadric/algebraic_points.h"

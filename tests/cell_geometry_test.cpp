@@ -12,11 +12,11 @@
 #include "core/read_polyhedron.h"
 #include "core/rigid_motion.h"
 #include "core/union_volume.h"
-#include "quadric/algebraic_decision.h"
+#include "quadric/decision/algebraic_decision.h"
 #include "quadric/boundary_patches.h"
-#include "quadric/faceted_volume.h"
-#include "quadric/piece_decision.h"
-#include "quadric/piece_lp.h"
+#include "quadric/faceted/faceted_volume.h"
+#include "quadric/decision/piece_decision.h"
+#include "quadric/faceted/piece_lp.h"
 
 #include "tests/piece_support.h"
 

@@ -3,9 +3,9 @@
 // facing each other (interior), a hand-made certificate, and corrupted ones that the checker must refuse.
 #include "core/convex_hull.h"
 #include "core/union_volume.h"
-#include "quadric/certificate.h"
+#include "quadric/certificates/certificate_check.h"
 #include "quadric/certificate_search.h"
-#include "quadric/piece_lp.h"
+#include "quadric/faceted/piece_lp.h"
 
 #include <gtest/gtest.h>
 

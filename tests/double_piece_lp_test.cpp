@@ -3,12 +3,12 @@
 // (it never claims what the checker refuses, and it is not vacuous).
 #include "core/combos.h"
 #include "core/random_polyhedron.h"
-#include "quadric/certificate.h"
-#include "quadric/certificate_filter.h"
-#include "quadric/double_piece_lp.h"
-#include "quadric/faceted_volume.h"
-#include "quadric/piece_decision.h"
-#include "quadric/piece_lp.h"
+#include "quadric/certificates/certificate_check.h"
+#include "quadric/certificates/certificate_filter.h"
+#include "quadric/faceted/double_piece_lp.h"
+#include "quadric/faceted/faceted_volume.h"
+#include "quadric/decision/piece_decision.h"
+#include "quadric/faceted/piece_lp.h"
 
 #include <gtest/gtest.h>
 

@@ -10,7 +10,7 @@
 #include "core/union_volume.h"
 #include "graph/exact_builder.h"
 #include "graph/sampling_builder.h"
-#include "quadric/certificate.h"
+#include "quadric/certificates/certificate_check.h"
 
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>

@@ -1,6 +1,6 @@
 // The exact graph with the algebraic path alone (--exact-only) against the fast path, on every bundled
 // object: the same cell statuses and components, the same candidate links and link statuses, and valid
-// witnesses in both (graph/mode_agreement.h says what must be equal and why).
+// witnesses in both (graph/report/mode_agreement.h says what must be equal and why).
 //
 // The algebraic path costs ~10 ms to ~1 s a piece, so the full graphs of the larger objects at their usual
 // mu are left to the tool (apps/tools/exact_only_compare.cpp, figures in papers/exact-graph.md §7). Whole
@@ -14,7 +14,7 @@
 #include "core/combos.h"
 #include "core/read_polyhedron.h"
 #include "graph/exact_builder.h"
-#include "graph/mode_agreement.h"
+#include "graph/report/mode_agreement.h"
 
 #include <gtest/gtest.h>
 

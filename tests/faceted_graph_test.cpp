@@ -8,7 +8,7 @@
 #include "core/union_volume.h"
 #include "graph/faceted_builder.h"
 #include "quadric/certificate_search.h"
-#include "quadric/faceted_volume.h"
+#include "quadric/faceted/faceted_volume.h"
 #include "core/random_polyhedron.h"
 
 #include <gtest/gtest.h>

@@ -1,10 +1,10 @@
 // Faceted pyramids and faceted volumes against facts known independently of their construction: the
 // cone tests written out again here, random directions (inner pyramid ⊆ cone ⊆ outer pyramid), and the
 // TRUE union volume's exact locate (inner faceted volume ⊆ P± ⊆ outer faceted volume).
-#include "core/input_error.h"
+#include "core/errors.h"
 #include "core/union_volume.h"
-#include "quadric/faceted_pyramid.h"
-#include "quadric/faceted_volume.h"
+#include "quadric/faceted/faceted_pyramid.h"
+#include "quadric/faceted/faceted_volume.h"
 #include "core/random_polyhedron.h"
 
 #include <gtest/gtest.h>

@@ -1,11 +1,11 @@
-// The independent checker against the exact deciders (quadric/piece_decision.h, algebraic_decision.h):
+// The independent checker against the exact deciders (quadric/decision/piece_decision.h, algebraic_decision.h):
 // every piece decision of bundled objects, as the certificate it makes, passes regrasp check's piece
 // check, on both paths; so do the pieces that list a face on both sides.
 #include "core/combos.h"
 #include "core/read_polyhedron.h"
 #include "graph/exact_builder.h"
-#include "graph/graph_check.h"
-#include "quadric/piece_decision.h"
+#include "graph/check/graph_check.h"
+#include "quadric/decision/piece_decision.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// regrasp check's verifier (graph/graph_check.h) on certificates whose validity is known by construction:
+// regrasp check's verifier (graph/check/graph_check.h) on certificates whose validity is known by construction:
 // a thin slab, a face with itself, a frustum whose side faces are exactly tangent to the union volume of its
 // base (strip and cone tangencies at irrational points), certificates of another implementation
 // (quadric/certificate_search) on a bundled object, and each kind of corruption with its message.
@@ -6,7 +6,7 @@
 #include "core/convex_hull.h"
 #include "core/geometry_hash.h"
 #include "core/read_polyhedron.h"
-#include "graph/graph_check.h"
+#include "graph/check/graph_check.h"
 #include "quadric/certificate_search.h"
 
 #include <gtest/gtest.h>

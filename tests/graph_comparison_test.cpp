@@ -1,7 +1,7 @@
 // Comparison counts on hand-made graphs whose answers are worked out by hand below, and the refusals of
 // graphs about another object, friction or combo list.
-#include "core/input_error.h"
-#include "graph/graph_comparison.h"
+#include "core/errors.h"
+#include "graph/report/graph_comparison.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The certificate and geometry keys of regrasp-switching-graph/1 (cells[].pieces, links[].pieces,
 // cells[].geometry): exact round trips, keys only when present, and a path-naming error for bad data.
-#include "core/input_error.h"
+#include "core/errors.h"
 #include "graph/graph_json.h"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // The regrasp-switching-graph/1 JSON: exact round trips, deterministic bytes, and a clear InputError
 // for every kind of malformed or mismatched document.
-#include "core/input_error.h"
+#include "core/errors.h"
 #include "graph/graph_json.h"
 
 #include <gtest/gtest.h>

@@ -3,7 +3,7 @@
 // right at the shrunk circle (K shrunk by 1 − delta ⊆ pyramid), and the strips' exact cone generators.
 #include "core/read_polyhedron.h"
 #include "core/rigid_motion.h"
-#include "quadric/inscribed_pyramid.h"
+#include "quadric/faceted/inscribed_pyramid.h"
 
 #include "tests/piece_support.h"
 

@@ -1,6 +1,6 @@
 // Every file of the malformed corpus (tests/data/malformed, listed in EXPECTED.txt with the reason
 // it must be refused) throws an InputError naming the file and that reason, on one line.
-#include "core/input_error.h"
+#include "core/errors.h"
 #include "core/read_polyhedron.h"
 
 #include <gtest/gtest.h>

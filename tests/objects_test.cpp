@@ -2,7 +2,7 @@
 // independently: analytic solids, orthogonality, invariance of hulls and volumes under motions.
 #include "apps/tools/bundled_objects.h"
 #include "core/convex_hull.h"
-#include "core/input_error.h"
+#include "core/errors.h"
 #include "core/make_polyhedron.h"
 #include "core/object_properties.h"
 #include "core/read_polyhedron.h"

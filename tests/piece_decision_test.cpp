@@ -6,9 +6,9 @@
 #include "core/convex_hull.h"
 #include "core/random_polyhedron.h"
 #include "core/read_polyhedron.h"
-#include "quadric/certificate.h"
-#include "quadric/faceted_rows.h"
-#include "quadric/piece_decision.h"
+#include "quadric/certificates/certificate_check.h"
+#include "quadric/faceted/faceted_rows.h"
+#include "quadric/decision/piece_decision.h"
 
 #include "tests/piece_support.h"
 

@@ -4,7 +4,7 @@
 
 #include "core/combos.h"
 #include "core/read_polyhedron.h"
-#include "quadric/certificate.h"
+#include "quadric/certificates/certificate_check.h"
 
 #include <string>
 #include <vector>

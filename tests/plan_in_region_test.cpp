@@ -3,8 +3,8 @@
 // all; every place is followed by its lift, and a pair on one face keeps the grasp's faces and holds x0; and
 // the search counts two moves per repositioning: against the slide plan of the same query, each
 // objective's optimum bounds the other's.
-#include "graph/plan_search.h"
-#include "graph/plan_verifier.h"
+#include "graph/plan/plan_search.h"
+#include "graph/plan/plan_verifier.h"
 #include "tests/plan_support.h"
 #include "tests/run_command.h"
 

@@ -7,8 +7,8 @@
 #include "core/geometry_hash.h"
 #include "core/read_polyhedron.h"
 #include "graph/exact_builder.h"
-#include "graph/plan_search.h"
-#include "graph/plan_verifier.h"
+#include "graph/plan/plan_search.h"
+#include "graph/plan/plan_verifier.h"
 #include "tests/run_command.h"
 
 #include <gtest/gtest.h>

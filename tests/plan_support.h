@@ -7,7 +7,7 @@
 #include "core/geometry_hash.h"
 #include "core/read_polyhedron.h"
 #include "core/sampling_region.h"
-#include "graph/plan_search.h"
+#include "graph/plan/plan_search.h"
 #include "graph/sampling_builder.h"
 
 #include <random>

@@ -1,9 +1,9 @@
 // Regrasp plans on every bundled object: random reachable start/goal pairs give plans that the independent
 // verifier accepts; the plan starts at the start grasp and ends at the goal; the JSON round-trips; the two
 // objectives order as they must.
-#include "graph/plan_json.h"
-#include "graph/plan_search.h"
-#include "graph/plan_verifier.h"
+#include "graph/plan/plan_json.h"
+#include "graph/plan/plan_search.h"
+#include "graph/plan/plan_verifier.h"
 #include "tests/plan_support.h"
 #include "tests/run_command.h"
 

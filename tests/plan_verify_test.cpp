@@ -1,8 +1,8 @@
 // Start validation and the plan verifier on constructed cases whose answers are known analytically: the
 // regular octahedron |x| + |y| + |z| <= 1, and corrupted copies of a plan the verifier accepts.
-#include "graph/grasp_check.h"
-#include "graph/plan_verifier.h"
-#include "graph/plan_search.h"
+#include "graph/plan/grasp_validity.h"
+#include "graph/plan/plan_verifier.h"
+#include "graph/plan/plan_search.h"
 #include "tests/plan_support.h"
 #include "tests/run_command.h"
 
@@ -43,17 +43,17 @@ std::array<FingerContact, 4> centroid_contacts(const Polyhedron& p) {
 }
 
 // The four normal lines through the centroids meet at the origin, on every cone's axis: valid.
-TEST(GraspCheck, CentroidsOfAlternateFacesAreConcurrent) {
+TEST(GraspValidity, CentroidsOfAlternateFacesAreConcurrent) {
   const Polyhedron p = octahedron();
-  const GraspCheck c = check_grasp(p, Rational(1, 5), centroid_contacts(p), {Vec3q{0, 0, 0}});
+  const GraspValidity c = check_grasp(p, Rational(1, 5), centroid_contacts(p), {Vec3q{0, 0, 0}});
   ASSERT_EQ(c.defect, GraspDefect::none) << c.message;
   EXPECT_EQ(*c.x0, (Vec3q{0, 0, 0}));
   // Without the candidate, the LP finds some concurrency point strictly inside all four cones.
-  const GraspCheck lp = check_grasp(p, Rational(1, 5), centroid_contacts(p));
+  const GraspValidity lp = check_grasp(p, Rational(1, 5), centroid_contacts(p));
   ASSERT_EQ(lp.defect, GraspDefect::none) << lp.message;
 }
 
-TEST(GraspCheck, ContactOffItsFace) {
+TEST(GraspValidity, ContactOffItsFace) {
   const Polyhedron p = octahedron();
   auto contacts = centroid_contacts(p);
   contacts[2].point = contacts[2].point + Vec3q{0, 0, Rational(1, 100)};  // off the face's plane
@@ -62,12 +62,12 @@ TEST(GraspCheck, ContactOffItsFace) {
   // On the plane but beyond a corner: v + (v - centroid) is outside the convex polygon.
   const Vec3q v = face_vertex(p, contacts[1].face, 0);
   contacts[1].point = v + (v - contacts[1].point);
-  const GraspCheck c = check_grasp(p, Rational(1, 5), contacts);
+  const GraspValidity c = check_grasp(p, Rational(1, 5), contacts);
   EXPECT_EQ(c.defect, GraspDefect::contact_outside_face);
   EXPECT_NE(c.message.find("contact 2"), std::string::npos) << c.message;
 }
 
-TEST(GraspCheck, RepeatedFaceAndNotThetaSpanning) {
+TEST(GraspValidity, RepeatedFaceAndNotThetaSpanning) {
   const Polyhedron p = octahedron();
   auto contacts = centroid_contacts(p);
   contacts[3] = contacts[0];
@@ -84,11 +84,11 @@ TEST(GraspCheck, RepeatedFaceAndNotThetaSpanning) {
 // squares (x·u_i)^2 of the three sum to x^T (4/3 I - u_1 u_1^T) x <= 4/3 r^2, so the smallest is <= 4/9 r^2).
 // So r <= mu / sqrt3 / (sqrt(5/9) - mu) < 0.008. Cone 1 needs x within mu (1/sqrt3 + r) < 0.006 of the
 // normal line through (1, 0, 0), which passes at distance sqrt(2/3) > 0.81 from O: no concurrency point.
-TEST(GraspCheck, NoConcurrencyPoint) {
+TEST(GraspValidity, NoConcurrencyPoint) {
   const Polyhedron p = octahedron();
   auto contacts = centroid_contacts(p);
   contacts[0].point = Vec3q{1, 0, 0};
-  const GraspCheck c = check_grasp(p, Rational(1, 100), contacts);
+  const GraspValidity c = check_grasp(p, Rational(1, 100), contacts);
   EXPECT_EQ(c.defect, GraspDefect::no_concurrency_point) << c.message;
 }
 

@@ -2,7 +2,7 @@
 // coplanar facets (triangulated cubes merge back to the cube; a non-convex union does not merge).
 #include "core/face_crossing.h"
 #include "core/face_geometry.h"
-#include "core/input_error.h"
+#include "core/errors.h"
 #include "core/make_polyhedron.h"
 
 #include <gtest/gtest.h>

@@ -1,11 +1,11 @@
 // The checker's plain arithmetic against known roots and values: polynomial division and gcd, Sturm
 // counts, integer polynomials and dyadic interval bounds, isolated roots and exact signs at them (the
 // interval route against the Sturm route and against independent values), and signs of sums of square roots.
-#include "core/input_error.h"
-#include "graph/dyadic_interval.h"
-#include "graph/integer_polynomial.h"
-#include "graph/rational_polynomial.h"
-#include "graph/square_root_sum.h"
+#include "core/errors.h"
+#include "graph/check/dyadic_interval.h"
+#include "graph/check/integer_polynomial.h"
+#include "graph/check/rational_polynomial.h"
+#include "graph/check/square_root_sum.h"
 
 #include <gtest/gtest.h>
 

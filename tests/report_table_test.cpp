@@ -1,8 +1,8 @@
 // The report building blocks on hand-made input: CSV quoting (RFC 4180), HTML escaping, numeric columns
 // right-aligned in text and Markdown, and the SVG plot drawing exactly the points that fit its axes.
-#include "graph/html_page.h"
-#include "graph/report_table.h"
-#include "graph/svg_plot.h"
+#include "graph/report/html_page.h"
+#include "graph/report/report_table.h"
+#include "graph/report/svg_plot.h"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 // the margin formula on the regular tetrahedron, translations, and mu.
 #include "core/sampling_region.h"
 
-#include "core/input_error.h"
+#include "core/errors.h"
 #include "core/read_polyhedron.h"
 #include "core/union_volume.h"
 

@@ -14,7 +14,7 @@
 #include "core/read_polyhedron.h"
 #include "graph/exact_builder.h"
 #include "graph/faceted_builder.h"
-#include "quadric/faceted_pyramid.h"
+#include "quadric/faceted/faceted_pyramid.h"
 
 #include <gtest/gtest.h>
 

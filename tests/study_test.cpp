@@ -5,11 +5,11 @@
 // exact ⊆ outer, inner ⊆ outer); the summary over seeds agrees with the runs; the report files exist.
 #include "core/combos.h"
 #include "core/read_polyhedron.h"
-#include "graph/study.h"
-#include "graph/study_report.h"
+#include "graph/report/study.h"
+#include "graph/report/study_report.h"
 #include "tests/run_command.h"
 
-#include "core/input_error.h"
+#include "core/errors.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,6 @@
 // The switching-graph data model: link keys, lookups, counts and the Boost.Graph view for search.
 #include "graph/switching_graph.h"
+#include "graph/plan/cell_graph.h"
 
 #include <boost/graph/breadth_first_search.hpp>
 #include <gtest/gtest.h>
@@ -70,9 +71,9 @@ TEST(Counts, ByStatus) {
 
 TEST(StatusNames, RoundTrip) {
   for (CellStatus s : {CellStatus::interior, CellStatus::touching, CellStatus::empty})
-    EXPECT_EQ(parse_cell_status(to_string(s)), s);
-  EXPECT_FALSE(parse_cell_status("Interior"));
-  EXPECT_FALSE(parse_cell_status(""));
+    EXPECT_EQ(parse_piece_status(to_string(s)), s);
+  EXPECT_FALSE(parse_piece_status("Interior"));
+  EXPECT_FALSE(parse_piece_status(""));
 }
 
 TEST(AdjacencyGraph, InteriorOnlyByDefault) {

@@ -9,9 +9,9 @@
 #include "core/union_volume.h"
 #include "core/write_off.h"
 #include "graph/exact_builder.h"
-#include "graph/graph_check.h"
+#include "graph/check/graph_check.h"
 #include "quadric/algebraic_points.h"
-#include "quadric/piece_decision.h"
+#include "quadric/decision/piece_decision.h"
 #include "quadric/tangent_line.h"
 #include "tests/run_command.h"
 

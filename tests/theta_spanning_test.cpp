@@ -2,7 +2,7 @@
 // the exact path against MPFR at 4000 bits, and the certified bounds of core/spanning_margin.h.
 #include "core/theta_spanning.h"
 
-#include "core/input_error.h"
+#include "core/errors.h"
 #include "core/rigid_motion.h"
 #include "core/spanning_margin.h"
 #include "core/random_polyhedron.h"

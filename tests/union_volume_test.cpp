@@ -3,7 +3,7 @@
 // the cones and strips rational), rotation invariance, a brute-force grid over the face, and the exact
 // test behind every filtered answer.
 #include "core/contact_region.h"
-#include "core/input_error.h"
+#include "core/errors.h"
 #include "core/make_polyhedron.h"
 #include "core/rigid_motion.h"
 #include "core/union_volume.h"

@@ -3,7 +3,7 @@
 // touching / empty pieces as counters. (Cell geometry: bench_cell_geometry.)
 #include "core/combos.h"
 #include "core/read_polyhedron.h"
-#include "quadric/algebraic_decision.h"
+#include "quadric/decision/algebraic_decision.h"
 
 #include <benchmark/benchmark.h>
 

@@ -3,8 +3,8 @@
 // that are exact (tight) as counters. Piece statuses come from PieceDecider, outside the timing.
 #include "core/combos.h"
 #include "core/read_polyhedron.h"
-#include "quadric/algebraic_decision.h"
-#include "quadric/piece_decision.h"
+#include "quadric/decision/algebraic_decision.h"
+#include "quadric/decision/piece_decision.h"
 
 #include <benchmark/benchmark.h>
 

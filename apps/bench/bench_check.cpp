@@ -1,4 +1,4 @@
-// `regrasp check` on exact cell geometry (graph/graph_check.h): CPU time to re-verify every vertex of the
+// `regrasp check` on exact cell geometry (graph/check/graph_check.h): CPU time to re-verify every vertex of the
 // first non-empty cells of bundled objects at mu = 1/5 (each an algebraic point of degree up to 8 with
 // coefficients of thousands of bits, tested against the four closed union volumes), per vertex.
 //
@@ -8,9 +8,9 @@
 #include "core/combos.h"
 #include "core/geometry_hash.h"
 #include "core/read_polyhedron.h"
-#include "graph/graph_check.h"
-#include "quadric/algebraic_decision.h"
-#include "quadric/piece_decision.h"
+#include "graph/check/graph_check.h"
+#include "quadric/decision/algebraic_decision.h"
+#include "quadric/decision/piece_decision.h"
 
 #include <benchmark/benchmark.h>
 

@@ -4,7 +4,7 @@
 #include "core/read_polyhedron.h"
 #include "core/union_volume.h"
 #include "quadric/certificate_search.h"
-#include "quadric/piece_lp.h"
+#include "quadric/faceted/piece_lp.h"
 
 #include <benchmark/benchmark.h>
 

@@ -1,12 +1,12 @@
-// The inner faceted ladder (quadric/inner_interior_point.h), the algebraic path's last resort for an
+// The inner faceted ladder (quadric/certificates/inner_interior_point.h), the algebraic path's last resort for an
 // interior point: CPU time of the whole ladder up to a ring size on pieces with no interior (every ring
 // is tried), so the time per ring is the difference of neighbours; and inscribed_pyramid alone.
 // random-42 at mu = 1/10: a 4-face empty cell piece and a 5-face piece with a face on both sides.
 #include "core/combos.h"
 #include "core/read_polyhedron.h"
-#include "quadric/inner_interior_point.h"
-#include "quadric/inscribed_pyramid.h"
-#include "quadric/piece_decision.h"
+#include "quadric/certificates/inner_interior_point.h"
+#include "quadric/faceted/inscribed_pyramid.h"
+#include "quadric/decision/piece_decision.h"
 
 #include <benchmark/benchmark.h>
 

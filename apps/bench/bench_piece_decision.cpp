@@ -5,7 +5,7 @@
 // four-face sub-pieces are non-empty (the whole graph's piece work from a cold start).
 #include "core/combos.h"
 #include "core/read_polyhedron.h"
-#include "quadric/piece_decision.h"
+#include "quadric/decision/piece_decision.h"
 
 #include <benchmark/benchmark.h>
 

@@ -10,7 +10,7 @@
 #include "core/read_polyhedron.h"
 #include "core/sampling_region.h"
 #include "graph/exact_builder.h"
-#include "graph/plan_search.h"
+#include "graph/plan/plan_search.h"
 #include "graph/sampling_builder.h"
 
 #include <benchmark/benchmark.h>

@@ -1,9 +1,9 @@
 // `regrasp check OBJECT graph.json`: re-verifies every witness and certificate of a switching graph with
-// the independent checker (graph/graph_check.h); exit 0 with a summary, or 1 at the first failure.
+// the independent checker (graph/check/graph_check.h); exit 0 with a summary, or 1 at the first failure.
 #include "apps/regrasp/cli_common.h"
 #include "apps/regrasp/commands.h"
-#include "core/input_error.h"
-#include "graph/graph_check.h"
+#include "core/errors.h"
+#include "graph/check/graph_check.h"
 #include "graph/graph_json.h"
 
 #include <iostream>

@@ -3,9 +3,9 @@
 #include "apps/regrasp/commands.h"
 #include "core/combos.h"
 #include "core/spanning_margin.h"
+#include "core/stopwatch.h"
 #include "graph/graph_json.h"
 
-#include <chrono>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -40,9 +40,9 @@ void run_combos(const CombosOptions& options) {
   Rational mu = parse_mu(options.mu);
   Polyhedron p = load_object(options.object);
   const std::vector<Vec3q> normals = face_normals(p);
-  auto start = std::chrono::steady_clock::now();
+  Stopwatch start;
   std::vector<Combo> combos = enumerate_combos(normals, mu, options.method);
-  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  double seconds = start.seconds();
 
   // With the JSON on stdout, the summary goes to stderr.
   std::ostream& summary = options.output == "-" ? std::cerr : std::cout;

@@ -3,12 +3,12 @@
 // --report, as DIR/comparison.csv and DIR/index.html with SVG plots (counts defined in papers/comparison.md).
 #include "apps/regrasp/cli_common.h"
 #include "apps/regrasp/commands.h"
-#include "core/input_error.h"
-#include "graph/graph_comparison.h"
+#include "core/errors.h"
+#include "graph/report/graph_comparison.h"
 #include "graph/graph_json.h"
-#include "graph/html_page.h"
-#include "graph/report_table.h"
-#include "graph/svg_plot.h"
+#include "graph/report/html_page.h"
+#include "graph/report/report_table.h"
+#include "graph/report/svg_plot.h"
 
 #include <filesystem>
 #include <iostream>

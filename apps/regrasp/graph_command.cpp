@@ -3,9 +3,10 @@
 #include "apps/regrasp/cli_common.h"
 #include "apps/regrasp/commands.h"
 #include "core/combos.h"
-#include "core/input_error.h"
+#include "core/errors.h"
 #include "core/progress.h"
 #include "core/sampling_region.h"
+#include "core/stopwatch.h"
 #include "graph/exact_builder.h"
 #include "graph/faceted_builder.h"
 #include "graph/graph_json.h"
@@ -14,7 +15,6 @@
 #include <tbb/global_control.h>
 
 #include <charconv>
-#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -103,24 +103,20 @@ const std::map<std::string, MethodRunner>& methods() {
   return table;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-
 void run_graph(const GraphOptions& options) {
-  auto start = std::chrono::steady_clock::now();
+  Stopwatch start;
   std::optional<tbb::global_control> threads;
   if (options.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, options.threads);
   Rational mu = parse_mu(options.mu);
   MethodRunner method = methods().at(options.method);  // CLI11 has checked the name
 
-  auto stage = std::chrono::steady_clock::now();
+  Stopwatch stage;
   Polyhedron polyhedron = load_object(options.object);
-  double read_seconds = seconds_since(stage);
-  stage = std::chrono::steady_clock::now();
+  double read_seconds = stage.seconds();
+  stage.restart();
   const std::vector<Vec3q> normals = face_normals(polyhedron);
   std::vector<Combo> combos = enumerate_combos(normals, mu);
-  double combo_seconds = seconds_since(stage);
+  double combo_seconds = stage.seconds();
   if (combos.empty() && 8 * mu * mu >= 1)
     std::cerr << "regrasp: note: no combo exists for mu >= 1/(2 sqrt 2) ~ 0.354 (SPEC §2); try --mu 1/5\n";
 
@@ -128,7 +124,7 @@ void run_graph(const GraphOptions& options) {
   g.object = describe_object(options.object.path, polyhedron);
   g.timing["read"] = read_seconds;
   g.timing["combos"] = combo_seconds;
-  g.timing["total"] = seconds_since(start);
+  g.timing["total"] = start.seconds();
   write_output_file(options.output, [&g](std::ostream& out) { write_switching_graph(out, g); });
 
   std::FILE* summary = options.output == "-" ? stderr : stdout;

@@ -1,7 +1,8 @@
 // regrasp: exact switching graphs and regrasp plans for a five-fingered hand (see README.md).
-// Exit status: 0 success, 1 bad input (InputError), 2 bad usage, 3 internal error.
+// Exit status: 0 success, 1 bad input (InputError) or an output that cannot be written (OutputError),
+// 2 bad usage, 3 internal error (a broken precondition, or a DecisionFailure: core/errors.h).
 #include "apps/regrasp/commands.h"
-#include "core/input_error.h"
+#include "core/errors.h"
 
 #include <iostream>
 
@@ -24,6 +25,9 @@ int main(int argc, char** argv) {
     std::cerr << "regrasp: error: " << e.what() << " (see regrasp --help)\n";
     return 2;
   } catch (const regrasp::InputError& e) {
+    std::cerr << "regrasp: error: " << e.what() << '\n';
+    return 1;
+  } catch (const regrasp::OutputError& e) {
     std::cerr << "regrasp: error: " << e.what() << '\n';
     return 1;
   } catch (const std::exception& e) {

@@ -3,13 +3,14 @@
 #include "apps/regrasp/cli_common.h"
 #include "apps/regrasp/commands.h"
 #include "core/combos.h"
-#include "core/input_error.h"
+#include "core/errors.h"
 #include "core/sampling_region.h"
 #include "graph/exact_builder.h"
 #include "graph/graph_json.h"
-#include "graph/plan_json.h"
-#include "graph/plan_pictures.h"
-#include "graph/plan_search.h"
+#include "graph/plan/plan_json.h"
+#include "graph/plan/plan_pictures.h"
+#include "graph/plan/grasp_spec.h"
+#include "graph/plan/plan_search.h"
 #include "graph/sampling_builder.h"
 
 #include <iostream>

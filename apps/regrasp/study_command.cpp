@@ -3,14 +3,14 @@
 // object's reference — written as DIR/index.html (tables, SVG plots), DIR/runs.csv and DIR/*.svg.
 #include "apps/regrasp/cli_common.h"
 #include "apps/regrasp/commands.h"
-#include "graph/graph_comparison.h"
+#include "core/stopwatch.h"
 #include "graph/graph_json.h"
-#include "graph/study.h"
-#include "graph/study_report.h"
+#include "graph/report/graph_comparison.h"
+#include "graph/report/study.h"
+#include "graph/report/study_report.h"
 
 #include <tbb/global_control.h>
 
-#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -40,7 +40,7 @@ std::string graph_file_name(const SwitchingGraph& g) {
 }
 
 void run_study_command(const StudyCommandOptions& o) {
-  const auto start = std::chrono::steady_clock::now();
+  Stopwatch start;
   std::optional<tbb::global_control> threads;
   if (o.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
   StudyOptions options;
@@ -58,7 +58,7 @@ void run_study_command(const StudyCommandOptions& o) {
     };
   }
   const std::vector<StudyObject> results = run_study(o.objects, options);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = start.seconds();
   write_study_report(o.output, results, options, seconds);
   std::cout << "study of " << results.size() << " objects in " << seconds << " s -> "
             << (std::filesystem::path(o.output) / "index.html").string() << '\n';

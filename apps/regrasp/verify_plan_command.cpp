@@ -1,11 +1,11 @@
-// `regrasp verify-plan OBJECT plan.json`: the independent plan check (graph/plan_verifier.h). Prints one line
+// `regrasp verify-plan OBJECT plan.json`: the independent plan check (graph/plan/plan_verifier.h). Prints one line
 // per state (Proposition 1, pyramid closure, margins, quality; DISAGREE where the two differ) and one per
 // error; exit status 1 when Proposition 1 or a move fails anywhere.
 #include "apps/regrasp/cli_common.h"
 #include "apps/regrasp/commands.h"
-#include "core/input_error.h"
-#include "graph/plan_json.h"
-#include "graph/plan_verifier.h"
+#include "core/errors.h"
+#include "graph/plan/plan_json.h"
+#include "graph/plan/plan_verifier.h"
 
 #include <cstdio>
 #include <memory>

@@ -3,15 +3,15 @@
 // (object, mu, combos, candidate links, pieces decided, CPU and wall seconds of each mode, agree) and
 // every difference. Exit status 1 when the graphs disagree. Figures: papers/exact-graph.md §7.
 #include "core/combos.h"
-#include "core/input_error.h"
+#include "core/errors.h"
 #include "core/read_polyhedron.h"
+#include "core/stopwatch.h"
 #include "graph/exact_builder.h"
-#include "graph/mode_agreement.h"
+#include "graph/report/mode_agreement.h"
 
 #include <CLI/CLI.hpp>
 #include <tbb/task_arena.h>
 
-#include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <iostream>
@@ -35,11 +35,11 @@ Timed build(const Polyhedron& p, const Rational& mu, const std::vector<Combo>& c
   o.progress = progress;
   Timed t;
   const std::clock_t c0 = std::clock();
-  const auto w0 = std::chrono::steady_clock::now();
+  Stopwatch w0;
   tbb::task_arena arena(threads);
   arena.execute([&] { t.graph = build_exact(p, mu, combos, o); });
   t.cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-  t.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  t.wall = w0.seconds();
   return t;
 }
 

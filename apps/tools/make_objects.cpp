@@ -1,7 +1,7 @@
 // Writes the bundled objects (apps/tools/bundled_objects.h) as exact OFF files and their README
 // table into a directory, by default data/objects. The output is deterministic, byte for byte.
 #include "apps/tools/bundled_objects.h"
-#include "core/input_error.h"
+#include "core/errors.h"
 
 #include <CLI/CLI.hpp>
 

@@ -2,14 +2,14 @@
 // how often the roadmap plans from one combo to the other, by their distance in the cell graph (links),
 // each plan checked by the independent verifier (Proposition 1).
 #include "core/read_polyhedron.h"
+#include "core/stopwatch.h"
 #include "graph/graph_json.h"
-#include "graph/plan_search.h"
-#include "graph/plan_verifier.h"
+#include "graph/plan/plan_search.h"
+#include "graph/plan/plan_verifier.h"
 
 #include <CLI/CLI.hpp>
 #include <boost/graph/breadth_first_search.hpp>
 
-#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -31,9 +31,9 @@ int main(int argc, char** argv) {
   try {
     const Polyhedron polyhedron = read_polyhedron(object_path);
     const SwitchingGraph graph = read_switching_graph_file(graph_path);
-    const auto t0 = std::chrono::steady_clock::now();
+    Stopwatch t0;
     PlanRoadmap roadmap(polyhedron, graph);
-    const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double build = t0.seconds();
     const AdjacencyGraph cells = adjacency_graph(graph);
     const std::size_t n = boost::num_vertices(cells);
     std::printf("%zu cells, %zu links, %zu roadmap nodes, %zu portals, roadmap built in %.3f s\n", n,
@@ -66,9 +66,9 @@ int main(int argc, char** argv) {
       auto& row = table[distance[b]];
       ++row.second;
       try {
-        const auto q0 = std::chrono::steady_clock::now();
+        Stopwatch q0;
         const Plan plan = roadmap.plan(start, goal);
-        query += std::chrono::duration<double>(std::chrono::steady_clock::now() - q0).count();
+        query += q0.seconds();
         if (verify_plan(polyhedron, plan, VerifyOptions{8, false}).ok()) ++row.first;
         else ++bad;
       } catch (const PlanFailure&) {

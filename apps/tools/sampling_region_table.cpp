@@ -1,13 +1,13 @@
 // Prints the Markdown table of papers/sampling-region.md: for each bundled object, the paper's 4x cube,
 // the guaranteed region (Theorem 2 boxes) and the hull of Theorem 1's cubes, with their volumes and costs.
 #include "core/combos.h"
-#include "core/input_error.h"
+#include "core/errors.h"
 #include "core/read_polyhedron.h"
 #include "core/sampling_region.h"
+#include "core/stopwatch.h"
 
 #include <CLI/CLI.hpp>
 
-#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -54,9 +54,9 @@ int main(int argc, char** argv) {
       const Polyhedron p = read_polyhedron(directory + "/" + name);
       const std::vector<Vec3q> normals = face_normals(p);
       const std::vector<Combo> combos = enumerate_combos(normals, *mu);
-      const auto start = std::chrono::steady_clock::now();
+      Stopwatch start;
       const Box guaranteed = guaranteed_sampling_region(p, combos, *mu);
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double seconds = start.seconds();
       std::optional<Box> margin;
       for (const Combo& c : combos) {
         const Box m = focus_cell_margin_box(p, c, *mu);

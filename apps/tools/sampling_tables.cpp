@@ -4,15 +4,15 @@
 // guaranteed region (papers/sampling-region.md), which is far smaller than the paper's cube.
 #include "apps/tools/paper_figures.h"
 #include "core/combos.h"
-#include "core/input_error.h"
+#include "core/errors.h"
 #include "core/read_polyhedron.h"
 #include "core/sampling_region.h"
+#include "core/stopwatch.h"
 #include "graph/sampling_builder.h"
 
 #include <CLI/CLI.hpp>
 
 #include <array>
-#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -46,10 +46,6 @@ struct ObjectRuns {
   std::set<LinkKey> links_seen;
 };
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 std::string fixed(double value, int digits) {
   char text[32];
   std::snprintf(text, sizeof text, "%.*f", digits, value);
@@ -64,9 +60,9 @@ Average run(const Polyhedron& p, const Rational& mu, const std::vector<Combo>& c
     options.samples = samples;
     options.seed = static_cast<std::uint64_t>(seed);
     options.region = region;
-    const auto start = std::chrono::steady_clock::now();
+    Stopwatch start;
     const SwitchingGraph g = build_by_sampling(p, mu, combos, options);
-    a.seconds += seconds_since(start);
+    a.seconds += start.seconds();
     a.cells += static_cast<double>(g.cells.size());
     a.links += static_cast<double>(g.links.size());
     for (const auto& [combo, cell] : g.cells) seen.cells_seen.insert(combo);
@@ -138,10 +134,10 @@ int main(int argc, char** argv) {
     for (std::size_t o = 0; o < 4; ++o) {
       const Polyhedron p = read_polyhedron(directory + "/" + kObjects[o]);
       const std::vector<Vec3q> normals = face_normals(p);
-      auto start = std::chrono::steady_clock::now();
+      Stopwatch start;
       const std::vector<Combo> combos = enumerate_combos(normals, *mu);
       ObjectRuns& r = runs[o];
-      r.combo_seconds = seconds_since(start);
+      r.combo_seconds = start.seconds();
       r.faces = p.faces.size();
       r.combos = combos.size();
       const Box paper = paper_sampling_region(p), guaranteed = guaranteed_sampling_region(p, combos, *mu);
