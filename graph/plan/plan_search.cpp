@@ -249,6 +249,93 @@ void PlanRoadmap::append_alignment(HandRecorder& recorder, std::size_t cell, con
   for (const Slide& s : *slides) recorder.reposition(recorder.finger_on(cells_[cell][s.slot]), s.to, s.x0);
 }
 
+std::optional<std::vector<std::size_t>> PlanRoadmap::lazy_shortest_path(std::size_t from,
+                                                                       const std::function<bool(std::size_t)>& is_target,
+                                                                       const PlanOptions& options) {
+  // Lazy shortest path (as in Bohlin and Kavraki's Lazy PRM): an alignment whose cost is not known yet weighs
+  // a lower bound of it (alignment_bound); the shortest path under these weights has its unknown alignments
+  // computed, and the search repeats until its path uses known costs only. Every weight is at most the true
+  // cost, so that path is shortest for the true costs too (papers/plans.md §4).
+  const std::size_t n = boost::num_vertices(roadmap_);
+  std::vector<std::size_t> predecessor(n);
+  std::vector<Roadmap::edge_descriptor> arc_into(n);
+  std::vector<std::uint64_t> distance(n);
+  const std::uint64_t per_reposition = moves_per_reposition(options.align_by);
+  auto weight = boost::make_function_property_map<Roadmap::edge_descriptor, std::uint64_t>(
+      [this, &options, per_reposition](const Roadmap::edge_descriptor& e) -> std::uint64_t {
+        const Arc& arc = roadmap_[e];
+        if (arc.switching) return 2 + (options.fewest_switchings ? kSwitchingWeight : 0);
+        const std::optional<std::uint64_t>& known = alignment_cost_[arc.id];
+        const std::uint64_t repositionings = known ? *known : alignment_bound(arc.id);
+        return repositionings == kInfinite ? kInfinite : repositionings * per_reposition;
+      });
+  struct Visitor : boost::default_dijkstra_visitor {
+    std::function<bool(std::size_t)> target;
+    std::vector<Roadmap::edge_descriptor>* arc_into = nullptr;
+    void examine_vertex(std::size_t v, const Roadmap&) const {
+      if (target(v)) throw Found{v};
+    }
+    void edge_relaxed(const Roadmap::edge_descriptor& e, const Roadmap& g) const { (*arc_into)[boost::target(e, g)] = e; }
+  } visitor;
+  visitor.target = is_target;
+  visitor.arc_into = &arc_into;
+  std::optional<std::size_t> reached;
+  for (bool settled = false; !settled;) {
+    reached.reset();
+    std::fill(distance.begin(), distance.end(), kInfinite);
+    try {
+      boost::dijkstra_shortest_paths(
+          roadmap_, from,
+          boost::predecessor_map(predecessor.data())
+              .distance_map(distance.data())
+              .weight_map(weight)
+              .distance_inf(kInfinite)
+              .distance_zero(std::uint64_t{0})
+              .visitor(visitor));
+    } catch (const Found& found) {
+      reached = found.node;
+    }
+    if (!reached || distance[*reached] == kInfinite) break;
+    settled = true;
+    for (std::size_t v = *reached; v != from; v = predecessor[v]) {
+      const Arc& arc = roadmap_[arc_into[v]];
+      if (!arc.switching && !alignment_cost_[arc.id]) {
+        alignment_cost(arc.id);
+        settled = false;
+      }
+    }
+  }
+  if (!reached || distance[*reached] == kInfinite) return std::nullopt;
+  std::vector<std::size_t> path{*reached};
+  while (path.back() != from) path.push_back(predecessor[path.back()]);
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+void PlanRoadmap::materialise(HandRecorder& recorder, Plan& plan, const Endpoint& start, const Endpoint& goal,
+                              const GraspSpec& goal_spec, const std::vector<std::size_t>& path) const {
+  append_alignment(recorder, start.cell, start.x0, nodes_[path.front()].point);
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    const Node& u = nodes_[path[k]];
+    const Node& v = nodes_[path[k + 1]];
+    if (u.cell == v.cell) {
+      append_alignment(recorder, u.cell, u.point, v.point);
+      continue;
+    }
+    const std::size_t leave = face_not_in(cells_[u.cell], cells_[v.cell]);
+    const std::size_t enter = face_not_in(cells_[v.cell], cells_[u.cell]);
+    recorder.switch_faces(leave, enter, nearest_contact_point(union_volumes_[enter], v.point), v.point);
+    plan.cells.push_back(cells_[v.cell]);
+  }
+  if (goal_spec.contacts) {
+    append_alignment(recorder, goal.cell, nodes_[path.back()].point, goal.x0);
+    for (const FingerContact& c : goal.contacts) {
+      const std::size_t finger = recorder.finger_on(c.face);
+      if (!(recorder.current().fingers[finger]->point == c.point)) recorder.reposition(finger, c.point, goal.x0);
+    }
+  }
+}
+
 Plan PlanRoadmap::plan(const GraspSpec& start_spec, const GraspSpec& goal_spec, const PlanOptions& options) {
   using Kind = PlanFailure::Kind;
   const Endpoint start = resolve(start_spec, true);
@@ -284,92 +371,16 @@ Plan PlanRoadmap::plan(const GraspSpec& start_spec, const GraspSpec& goal_spec, 
                       " concurrency point lies in a convex piece of its cell with no roadmap node (no witness, link "
                       "witness or portal found there)");
 
-  // Lazy shortest path (as in Bohlin and Kavraki's Lazy PRM): an alignment whose cost is not known yet weighs
-  // a lower bound of it (alignment_bound); the shortest path under these weights has its unknown alignments
-  // computed, and the search repeats until its path uses known costs only. Every weight is at most the true
-  // cost, so that path is shortest for the true costs too (papers/plans.md §4).
-  const std::size_t n = boost::num_vertices(roadmap_);
-  std::vector<std::size_t> predecessor(n);
-  std::vector<Roadmap::edge_descriptor> arc_into(n);
-  std::vector<std::uint64_t> distance(n);
-  const std::uint64_t per_reposition = moves_per_reposition(options.align_by);
-  auto weight = boost::make_function_property_map<Roadmap::edge_descriptor, std::uint64_t>(
-      [this, &options, per_reposition](const Roadmap::edge_descriptor& e) -> std::uint64_t {
-        const Arc& arc = roadmap_[e];
-        if (arc.switching) return 2 + (options.fewest_switchings ? kSwitchingWeight : 0);
-        const std::optional<std::uint64_t>& known = alignment_cost_[arc.id];
-        const std::uint64_t repositionings = known ? *known : alignment_bound(arc.id);
-        return repositionings == kInfinite ? kInfinite : repositionings * per_reposition;
-      });
-  auto is_target = [&](std::size_t v) {
-    return goal_spec.combo ? nodes_[v].cell == goal.cell : v == *goal.hub;
-  };
-  struct Visitor : boost::default_dijkstra_visitor {
-    std::function<bool(std::size_t)> target;
-    std::vector<Roadmap::edge_descriptor>* arc_into = nullptr;
-    void examine_vertex(std::size_t v, const Roadmap&) const {
-      if (target(v)) throw Found{v};
-    }
-    void edge_relaxed(const Roadmap::edge_descriptor& e, const Roadmap& g) const { (*arc_into)[boost::target(e, g)] = e; }
-  } visitor;
-  visitor.target = is_target;
-  visitor.arc_into = &arc_into;
-  std::optional<std::size_t> reached;
-  for (bool settled = false; !settled;) {
-    reached.reset();
-    std::fill(distance.begin(), distance.end(), kInfinite);
-    try {
-      boost::dijkstra_shortest_paths(
-          roadmap_, *start.hub,
-          boost::predecessor_map(predecessor.data())
-              .distance_map(distance.data())
-              .weight_map(weight)
-              .distance_inf(kInfinite)
-              .distance_zero(std::uint64_t{0})
-              .visitor(visitor));
-    } catch (const Found& found) {
-      reached = found.node;
-    }
-    if (!reached || distance[*reached] == kInfinite) break;
-    settled = true;
-    for (std::size_t v = *reached; v != *start.hub; v = predecessor[v]) {
-      const Arc& arc = roadmap_[arc_into[v]];
-      if (!arc.switching && !alignment_cost_[arc.id]) {
-        alignment_cost(arc.id);
-        settled = false;
-      }
-    }
-  }
-  if (!reached || distance[*reached] == kInfinite) {
+  const std::optional<std::vector<std::size_t>> path = lazy_shortest_path(
+      *start.hub, [&](std::size_t v) { return goal_spec.combo ? nodes_[v].cell == goal.cell : v == *goal.hub; },
+      options);
+  if (!path) {
     const bool same = components_[start.cell] == components_[goal.cell];
     throw unreachable(same ? "no path of alignments (inside pieces and through the portals found between "
                              "them) and switchings joins them; the roadmap is sound, not complete (papers/plans.md §4)"
                            : "start and goal lie in different components");
   }
-  std::vector<std::size_t> path{*reached};
-  while (path.back() != *start.hub) path.push_back(predecessor[path.back()]);
-  std::reverse(path.begin(), path.end());
-
-  append_alignment(recorder, start.cell, start.x0, nodes_[path.front()].point);
-  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-    const Node& u = nodes_[path[k]];
-    const Node& v = nodes_[path[k + 1]];
-    if (u.cell == v.cell) {
-      append_alignment(recorder, u.cell, u.point, v.point);
-      continue;
-    }
-    const std::size_t leave = face_not_in(cells_[u.cell], cells_[v.cell]);
-    const std::size_t enter = face_not_in(cells_[v.cell], cells_[u.cell]);
-    recorder.switch_faces(leave, enter, nearest_contact_point(union_volumes_[enter], v.point), v.point);
-    plan.cells.push_back(cells_[v.cell]);
-  }
-  if (goal_spec.contacts) {
-    append_alignment(recorder, goal.cell, nodes_[path.back()].point, goal.x0);
-    for (const FingerContact& c : goal.contacts) {
-      const std::size_t finger = recorder.finger_on(c.face);
-      if (!(recorder.current().fingers[finger]->point == c.point)) recorder.reposition(finger, c.point, goal.x0);
-    }
-  }
+  materialise(recorder, plan, start, goal, goal_spec, *path);
   return plan;
 }
 

@@ -6,7 +6,8 @@
 // joined (by a finger alignment) when they lie strictly inside the same convex piece (same height signs, all
 // non-zero), and a portal's nudges are joined through the face polygon between their pieces: pieces are
 // joined only where they meet with room, so never across two components of a cell. A link joins its point
-// in both cells (a switching: place, lift). Alignment costs are computed lazily, along candidate shortest paths.
+// in both cells (a switching: place, lift). Alignment costs are computed lazily, along candidate shortest paths
+// (Lazy PRM: R. Bohlin and L. E. Kavraki, "Path planning using lazy PRM", ICRA 2000).
 // Sound, not complete: papers/plans.md §4 gives the cost model and what the roadmap can miss.
 #pragma once
 
@@ -22,6 +23,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -95,7 +97,14 @@ class PlanRoadmap {
     std::size_t cell = 0;
     std::optional<std::size_t> hub;  // the node of x0's piece in its cell, when there is one
   };
+  // The three steps of plan(): the endpoints, the lazy search over the roadmap, the hand states along it.
   Endpoint resolve(const GraspSpec& spec, bool is_start) const;
+  // The nodes of a shortest path from `from` to the first node passing is_target, or nullopt.
+  std::optional<std::vector<std::size_t>> lazy_shortest_path(std::size_t from,
+                                                             const std::function<bool(std::size_t)>& is_target,
+                                                             const PlanOptions& options);
+  void materialise(HandRecorder& recorder, Plan& plan, const Endpoint& start, const Endpoint& goal,
+                   const GraspSpec& goal_spec, const std::vector<std::size_t>& path) const;
   void append_alignment(HandRecorder& recorder, std::size_t cell, const Vec3q& p, const Vec3q& q) const;
 
   const Polyhedron& polyhedron_;
