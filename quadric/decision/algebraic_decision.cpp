@@ -1089,14 +1089,6 @@ std::string rounded(const Rational& q, int digits, bool up) {
 
 namespace {
 
-// The patterns (bit k set: face k of the combo below) that list face k on side s.
-unsigned patterns_with(std::size_t k, Side s) {
-  unsigned m = 0;
-  for (unsigned p = 0; p < 16; ++p)
-    if (((p >> k) & 1u) == (s == Side::below ? 1u : 0u)) m |= 1u << p;
-  return m;
-}
-
 // A boundary patch of the cell, with the non-empty pieces whose outer faceted piece meets its region.
 struct CellPatch {
   std::size_t slot;  // position of its face in the combo
