@@ -84,17 +84,6 @@ foreach(src ${_benches})
   target_compile_definitions(${stem} PRIVATE REGRASP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endforeach()
 
-# Tests: one GoogleTest program per tests/*_test.cpp, all registered with CTest.
+# Tests: tests/CMakeLists.txt (one GoogleTest program per tests/<area>/*_test.cpp, labelled for ctest -L).
 enable_testing()
-include(GoogleTest)
-file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
-foreach(src ${_tests})
-  get_filename_component(stem ${src} NAME_WE)
-  add_executable(${stem} ${src})
-  target_link_libraries(${stem} PRIVATE ${regrasp_libraries} GTest::gtest_main nlohmann_json::nlohmann_json regrasp_warnings)
-  target_compile_definitions(${stem} PRIVATE
-    REGRASP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-    REGRASP_BINARY="$<TARGET_FILE:regrasp>")
-  add_dependencies(${stem} regrasp)
-  gtest_discover_tests(${stem} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
-endforeach()
+add_subdirectory(tests)

@@ -1,6 +1,6 @@
 // Every certificate `regrasp graph --method exact --certificates` writes passes `regrasp check
 // --require-certificates` on bundled objects; a certificate corrupted in the file fails, naming it.
-#include "tests/run_command.h"
+#include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -1,7 +1,7 @@
 // `regrasp check OBJECT graph.json` end to end: graphs of the sampling and faceted methods on bundled
 // objects pass with the one-line summary; another object, an edited witness or certificate, or a
 // malformed file fail with exit status 1 and one line naming what failed.
-#include "tests/run_command.h"
+#include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -2,7 +2,7 @@
 // with facts known independently of the comparison code — a sampled or inner graph has nothing spurious
 // against an outer one (sampled ⊆ exact ⊆ outer, inner ⊆ outer), a graph against itself finds every
 // interior element (counted here from the JSON) — and the refusals of another object or friction.
-#include "tests/run_command.h"
+#include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

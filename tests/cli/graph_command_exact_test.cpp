@@ -3,7 +3,7 @@
 // every pair of combos sharing three faces an interior link; the file is the same for one and two threads;
 // the options of the exact method are refused with another method, on one line and without a file.
 #include "graph/graph_json.h"
-#include "tests/run_command.h"
+#include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

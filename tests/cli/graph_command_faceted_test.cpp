@@ -1,7 +1,7 @@
 // `regrasp graph --method faceted` end to end on the truncated octahedron, whose answer is known:
 // its centre projects into the interior of every face, so it lies strictly inside every union volume
 // and every combo is an interior cell, every pair of combos sharing three faces an interior link.
-#include "tests/run_command.h"
+#include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -3,7 +3,7 @@
 #include "core/geometry_hash.h"
 #include "core/read_polyhedron.h"
 #include "graph/graph_json.h"
-#include "tests/run_command.h"
+#include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
 

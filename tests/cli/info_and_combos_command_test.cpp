@@ -1,6 +1,6 @@
 // The command-line contract of `regrasp info` and `regrasp combos`: known answers on regular solids,
 // one-line errors naming what is wrong, a non-zero exit, and no output file after a failure.
-#include "tests/run_command.h"
+#include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -1,6 +1,6 @@
 // The command-line contract of `regrasp plan` and `regrasp verify-plan`: a plan file, its text, its pictures,
 // its verification; errors on one line with exit status 1 naming the failing condition.
-#include "tests/run_command.h"
+#include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
 

@@ -7,7 +7,7 @@
 #include "core/rigid_motion.h"
 #include "core/sphere_sort_keys.h"
 #include "core/random_polyhedron.h"
-#include "spanning_test_support.h"
+#include "tests/support/spanning_test_support.h"
 
 #include <gtest/gtest.h>
 

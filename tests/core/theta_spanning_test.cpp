@@ -6,7 +6,7 @@
 #include "core/rigid_motion.h"
 #include "core/spanning_margin.h"
 #include "core/random_polyhedron.h"
-#include "spanning_test_support.h"
+#include "tests/support/spanning_test_support.h"
 
 #include <gtest/gtest.h>
 #include <mpfr.h>

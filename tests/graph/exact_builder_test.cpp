@@ -2,7 +2,7 @@
 // union volume (every cell and link interior); on random hulls every cell and link the sampling method
 // certifies is interior here, every witness is strictly inside by exact locate, every certificate passes
 // SPEC §3's independent checker; the graph does not depend on the thread count (the decision mode:
-// exact_only_test.cpp).
+// exact_builder_exact_only_test.cpp).
 #include "core/combos.h"
 #include "core/random_polyhedron.h"
 #include "core/read_polyhedron.h"

@@ -9,7 +9,7 @@
 #include "graph/exact_builder.h"
 #include "graph/plan/plan_search.h"
 #include "graph/plan/plan_verifier.h"
-#include "tests/run_command.h"
+#include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
 

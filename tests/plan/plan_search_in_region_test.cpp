@@ -5,8 +5,8 @@
 // objective's optimum bounds the other's.
 #include "graph/plan/plan_search.h"
 #include "graph/plan/plan_verifier.h"
-#include "tests/plan_support.h"
-#include "tests/run_command.h"
+#include "tests/support/plan_support.h"
+#include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
 

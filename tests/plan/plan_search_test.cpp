@@ -4,8 +4,8 @@
 #include "graph/plan/plan_json.h"
 #include "graph/plan/plan_search.h"
 #include "graph/plan/plan_verifier.h"
-#include "tests/plan_support.h"
-#include "tests/run_command.h"
+#include "tests/support/plan_support.h"
+#include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
 

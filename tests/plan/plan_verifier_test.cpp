@@ -3,8 +3,8 @@
 #include "graph/plan/grasp_validity.h"
 #include "graph/plan/plan_verifier.h"
 #include "graph/plan/plan_search.h"
-#include "tests/plan_support.h"
-#include "tests/run_command.h"
+#include "tests/support/plan_support.h"
+#include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
 

@@ -9,7 +9,7 @@
 #include "quadric/certificates/inner_interior_point.h"
 #include "quadric/decision/piece_decision.h"
 
-#include "tests/piece_support.h"
+#include "tests/support/piece_support.h"
 
 #include <gtest/gtest.h>
 

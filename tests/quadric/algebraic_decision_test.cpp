@@ -12,7 +12,7 @@
 #include "quadric/certificates/inner_interior_point.h"
 #include "quadric/faceted/piece_lp.h"
 
-#include "tests/piece_support.h"
+#include "tests/support/piece_support.h"
 
 #include <gtest/gtest.h>
 

@@ -18,7 +18,7 @@
 #include "quadric/decision/piece_decision.h"
 #include "quadric/faceted/piece_lp.h"
 
-#include "tests/piece_support.h"
+#include "tests/support/piece_support.h"
 
 #include <gtest/gtest.h>
 

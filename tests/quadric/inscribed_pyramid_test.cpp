@@ -5,7 +5,7 @@
 #include "core/rigid_motion.h"
 #include "quadric/faceted/inscribed_pyramid.h"
 
-#include "tests/piece_support.h"
+#include "tests/support/piece_support.h"
 
 #include <gtest/gtest.h>
 

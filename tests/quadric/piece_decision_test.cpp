@@ -10,7 +10,7 @@
 #include "quadric/faceted/faceted_rows.h"
 #include "quadric/decision/piece_decision.h"
 
-#include "tests/piece_support.h"
+#include "tests/support/piece_support.h"
 
 #include <gtest/gtest.h>
 #include <tbb/parallel_for.h>

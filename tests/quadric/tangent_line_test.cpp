@@ -13,7 +13,7 @@
 #include "quadric/algebraic_points.h"
 #include "quadric/decision/piece_decision.h"
 #include "quadric/tangent_line.h"
-#include "tests/run_command.h"
+#include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

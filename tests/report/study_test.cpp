@@ -7,7 +7,7 @@
 #include "core/read_polyhedron.h"
 #include "graph/report/study.h"
 #include "graph/report/study_report.h"
-#include "tests/run_command.h"
+#include "tests/support/run_command.h"
 
 #include "core/errors.h"
 
@@ -45,7 +45,7 @@ TEST(Study, TruncatedOctahedronEverythingIsFound) {
   EXPECT_EQ(o.reference, "exact");
   // exact; faceted: 2 m x 2 sides; sampling: 2 sizes x 3 seeds
   ASSERT_EQ(o.runs.size(), 1u + 2u * 2u + 2u * 3u);
-  // The centre projects into every face, so every cell and link is interior (tests/exact_builder_test.cpp),
+  // The centre projects into every face, so every cell and link is interior (tests/graph/exact_builder_test.cpp),
   // for the exact graph and for the faceted ones at these m.
   std::vector<const StudyRun*> decided = runs_of(o, "faceted");
   decided.push_back(&o.runs.front());
