@@ -1,6 +1,6 @@
-// Writes the bundled objects (apps/tools/bundled_objects.h) as exact OFF files and their README
+// Writes the bundled objects (core/bundled_objects.h) as exact OFF files and their README
 // table into a directory, by default data/objects. The output is deterministic, byte for byte.
-#include "apps/tools/bundled_objects.h"
+#include "core/bundled_objects.h"
 #include "core/errors.h"
 
 #include <CLI/CLI.hpp>

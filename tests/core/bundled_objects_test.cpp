@@ -1,6 +1,6 @@
 // Exact convex hulls, exact rigid motions and the bundled objects, checked against facts known
 // independently: analytic solids, orthogonality, invariance of hulls and volumes under motions.
-#include "apps/tools/bundled_objects.h"
+#include "core/bundled_objects.h"
 #include "core/convex_hull.h"
 #include "core/errors.h"
 #include "core/make_polyhedron.h"
