@@ -9,8 +9,19 @@
 # REGRASP_SOURCE_DIR, the project root).
 include(GoogleTest)
 
-set(regrasp_property_tests)
-set(regrasp_slow_tests)
+# Kinds by measurement (a full `ctest -j2` on two shared cores, 2026-12-19: seconds per program, the
+# longest case in brackets); every other program of tests/ is unit (cli for tests/cli), all under 10 s.
+set(regrasp_property_tests
+  algebraic_decision_test        # 13 (5): agreement with sampling and faceted LPs on random hulls
+  faceted_builder_sandwich_test  # 58 (9): inner ⊆ exact ⊆ outer on bundled objects and 50 random hulls
+  plan_search_test)              # 21 (8): random reachable pairs on every bundled object
+set(regrasp_slow_tests
+  exact_builder_exact_only_test  # 204 (36): both decision modes on every bundled object
+  cell_geometry_test             # 84 (19)
+  graph_command_exact_test       # 44 (26), runs the binary
+  faceted_builder_test           # 26 (22)
+  combos_test                    # 19 (11): range tree against brute force on hundreds of random sets
+  exact_builder_test)            # 14 (11): sampling ⊆ exact on 106 hulls
 
 file(GLOB_RECURSE _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(src ${_tests})
@@ -38,6 +49,11 @@ foreach(src ${_tests})
   if(_runs)
     add_dependencies(${stem} regrasp)
   endif()
-  gtest_discover_tests(${stem} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT 900 LABELS "${area};${kind}")
+  gtest_discover_tests(${stem} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  # The labels are set on the discovered cases afterwards (gtest_discover_tests lists them in ${stem}_TESTS):
+  # its PROPERTIES flattens a list value, so LABELS "area;kind" would not survive it.
+  set(_labels ${CMAKE_CURRENT_BINARY_DIR}/${stem}_labels.cmake)
+  file(WRITE ${_labels} "foreach(t IN LISTS ${stem}_TESTS)\n"
+    "  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"${area};${kind}\")\nendforeach()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${_labels})
 endforeach()
