@@ -1,10 +1,10 @@
 // near_tangent_certificate against tests/data/predicates/near_tangent_certificate.txt: the strip/cone
-// tangency of tests/quadric/tangent_line_test.cpp moved apart by a known gap (empty), onto each other or
+// tangency of tests/support/strip_cone.h moved apart by a known gap (empty), onto each other or
 // overlapping, and bundled pieces with a common point. A returned certificate must prove the piece empty to
 // SPEC §3's checker and to regrasp check; where the piece has a point, nothing may be returned.
-#include "core/convex_hull.h"
 #include "quadric/certificates/near_tangent_certificate.h"
 #include "tests/support/predicate_table.h"
+#include "tests/support/strip_cone.h"
 
 #include <gtest/gtest.h>
 
@@ -12,13 +12,6 @@ namespace regrasp {
 namespace {
 
 using namespace testing;
-
-// The StripCone of tests/quadric/tangent_line_test.cpp: three points of F_j moved by delta along x.
-Polyhedron strip_cone(const Rational& delta) {
-  std::vector<Vec3q> pts{{0, -5, 0}, {0, 5, 0}, {-10, 5, 0}, {-10, -5, 0}, {1, 0, 5}, {3, 1, 5}, {3, -1, 3}, {-9, 6, 11}};
-  for (std::size_t k = 4; k < 7; ++k) pts[k].x += delta;
-  return convex_hull_polyhedron(pts);
-}
 
 Polyhedron object(const std::string& token) {
   if (token.starts_with("strip-cone:")) return strip_cone(rational_token(token.substr(11)));

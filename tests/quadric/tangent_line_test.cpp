@@ -2,24 +2,19 @@
 // against answers known by hand: the line, the tangent plane and the residual plane of three configurations,
 // and constructed objects whose piece is touching along a segment, interior or empty when one face is moved
 // by one unit in 10^6 — on the algebraic path alone and behind the fast path, each certificate re-checked
-// by the independent checker; and the exact graph of such an object through `regrasp graph` and `regrasp check`.
-#include "core/combos.h"
+// by the independent checker (the exact graph of such an object through the CLI: tests/cli/graph_command_strip_cone_test.cpp).
 #include "core/convex_hull.h"
-#include "core/geometry_hash.h"
 #include "core/union_volume.h"
-#include "core/write_off.h"
 #include "graph/exact_builder.h"
 #include "graph/check/graph_check.h"
 #include "quadric/algebraic_points.h"
 #include "quadric/decision/piece_decision.h"
 #include "quadric/tangent_line.h"
-#include "tests/support/run_command.h"
+#include "tests/support/strip_cone.h"
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -130,20 +125,11 @@ struct Slab {
   }
 };
 
-// The edge on the y axis of the face F_i (z = 0, x ≤ 0) has the strip plane x = z/5 at mu = 1/5; the face F_j
-// (internal normal (−1, 2, −2)) has its corner b = (1 + delta, 0, 5) on it at delta = 0 and lies beyond it
-// (x − z/5 > 0) elsewhere. P_i^+ ⊂ {x ≤ z/5} and P_j^- = F_j − K_j ⊂ {x ≥ z/5 + delta}, the plane tangent to
-// b's cone along (11, −52, 55): the piece P_i^+ ∩ P_j^- is the segment of that line from b to y = −5, where
-// it leaves the strip; delta = −10^-6 overlaps (interior), +10^-6 separates (empty). Ten faces with the
-// combo {F_i, F_j, 6, 7} at mu = 1/5 (a random search picked the last point).
+// The strip/cone tangency of tests/support/strip_cone.h, with its piece P_i^+ ∩ P_j^-.
 struct StripCone {
   Polyhedron p;
   std::vector<PieceFace> piece;
-  explicit StripCone(const Rational& delta) {
-    std::vector<Vec3q> pts{vq(0, -5, 0), vq(0, 5, 0),  vq(-10, 5, 0), vq(-10, -5, 0),
-                           vq(1, 0, 5),  vq(3, 1, 5), vq(3, -1, 3),   vq(-9, 6, 11)};
-    for (std::size_t k = 4; k < 7; ++k) pts[k].x += delta;
-    p = convex_hull_polyhedron(pts);
+  explicit StripCone(const Rational& delta) : p(testing::strip_cone(delta)) {
     piece = {{face_with_normal(p, vq(0, 0, 1)), Side::above}, {face_with_normal(p, vq(-1, 2, -2)), Side::below}};
   }
 };
@@ -236,44 +222,6 @@ TEST(TangentLinePieces, MirroredConesTouchAlongASegmentAndOneMillionthDecidesEit
   expect_decisions<MirroredCones>(mu, 0, PieceStatus::touching);
   expect_decisions<MirroredCones>(mu, kMillionth, PieceStatus::interior);
   expect_decisions<MirroredCones>(mu, -kMillionth, PieceStatus::empty);
-}
-
-// The exact graph of the strip/cone object, where the pieces with F_i and F_j meet the tangent pair (the
-// old decider refused them): `regrasp graph --exact-only --certificates` (the algebraic path on every
-// piece) writes a graph that `regrasp check` accepts, with the statuses of the fast path's graph, which
-// passes the checker too.
-TEST(TangentLinePieces, TheExactGraphOfTheStripConeObjectChecks) {
-  const Rational mu(1, 5);
-  const StripCone o(0);
-  const std::vector<Combo> combos = enumerate_combos(face_normals(o.p), mu);
-  ASSERT_FALSE(combos.empty());
-  ExactOptions fast;
-  fast.include_touching = fast.certificates = true;
-  SwitchingGraph a = build_exact(o.p, mu, combos, fast);
-  a.object = {"strip-cone.off", o.p.faces.size(), geometry_hash(o.p)};
-  EXPECT_EQ(check_switching_graph(o.p, a, {true}).failure, std::nullopt);
-
-  const auto dir = testing::scratch_directory("tangent-line");
-  const std::string off = (dir / "strip-cone.off").string(), file = (dir / "graph.json").string();
-  {
-    std::ofstream out(off);
-    write_off(out, o.p);
-  }
-  const testing::CommandResult g = testing::run_regrasp("graph '" + off + "' --mu 1/5 --method exact --exact-only " +
-                                                        "--include-touching --certificates --quiet -o '" + file + "'");
-  ASSERT_EQ(g.exit_code, 0) << g.err;
-  const testing::CommandResult c = testing::run_regrasp("check '" + off + "' '" + file + "'");
-  EXPECT_EQ(c.exit_code, 0) << c.err;
-  EXPECT_NE(c.out.find("all valid"), std::string::npos) << c.out;
-  const nlohmann::json doc = nlohmann::json::parse(testing::read_text_file(file));
-  ASSERT_EQ(doc["cells"].size(), a.cells.size());
-  for (const nlohmann::json& cell : doc["cells"]) {
-    Combo combo;
-    for (std::size_t k = 0; k < 4; ++k) combo[k] = cell["faces"][k].get<std::size_t>();
-    EXPECT_EQ(cell["status"].get<std::string>(), std::string(to_string(a.cells.at(combo).status)));
-  }
-  EXPECT_EQ(doc["links"].size(), a.links.size());
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
