@@ -4,7 +4,7 @@
 #   unit      fast and in-process: `ctest -L unit` is the quick check (under a minute on two cores);
 #   property  randomised or many-object properties, in-process;
 #   cli       runs the regrasp binary;
-#   slow      any program above about 10 s (measured; a slow one keeps its area label only besides).
+#   slow      a program with a case above about 10 s (measured), whatever it is otherwise.
 # Support headers are under tests/support/, input corpora under tests/data/ (reached through
 # REGRASP_SOURCE_DIR, the project root).
 include(GoogleTest)
@@ -28,6 +28,9 @@ foreach(src ${_tests})
   get_filename_component(stem ${src} NAME_WE)
   get_filename_component(area ${src} DIRECTORY)
   get_filename_component(area ${area} NAME)
+  if(area STREQUAL "tests")
+    message(WARNING "tests/${stem}.cpp is outside the area folders: its area label is 'tests'")
+  endif()
   if(stem IN_LIST regrasp_slow_tests)
     set(kind slow)
   elseif(area STREQUAL "cli")
@@ -44,10 +47,8 @@ foreach(src ${_tests})
   target_compile_definitions(${stem} PRIVATE
     REGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     REGRASP_BINARY="$<TARGET_FILE:regrasp>")
-  # Only a program that runs the binary (through tests/support/run_command.h) waits for it to be built.
-  file(STRINGS ${src} _runs REGEX "run_regrasp\\(")
-  if(_runs)
-    add_dependencies(${stem} regrasp)
+  if(area STREQUAL "cli")
+    add_dependencies(${stem} regrasp)  # only tests/cli runs the binary (tests/support/run_command.h)
   endif()
   gtest_discover_tests(${stem} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
   # The labels are set on the discovered cases afterwards (gtest_discover_tests lists them in ${stem}_TESTS):
