@@ -53,10 +53,11 @@ regrasp_module(regrasp_core DIR core LINKS regrasp_exact TBB::tbb Boost::headers
 regrasp_module(regrasp_quadric DIR quadric RECURSE LINKS regrasp_core)
 regrasp_module(regrasp_graph_model
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/graph/switching_graph.cpp ${CMAKE_CURRENT_SOURCE_DIR}/graph/graph_json.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/graph/json_reader.cpp
   LINKS regrasp_core nlohmann_json::nlohmann_json)
 file(GLOB _graph_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/graph/*.cpp)
 list(REMOVE_ITEM _graph_sources ${CMAKE_CURRENT_SOURCE_DIR}/graph/switching_graph.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/graph/graph_json.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/graph/graph_json.cpp ${CMAKE_CURRENT_SOURCE_DIR}/graph/json_reader.cpp)
 regrasp_module(regrasp_graph SOURCES ${_graph_sources} LINKS regrasp_graph_model regrasp_quadric)
 regrasp_module(regrasp_check DIR graph/check LINKS regrasp_graph_model)
 regrasp_module(regrasp_plan DIR graph/plan LINKS regrasp_graph regrasp_quadric nlohmann_json::nlohmann_json)

@@ -1,6 +1,7 @@
 #include "graph/graph_json.h"
 
 #include "core/errors.h"
+#include "graph/json_reader.h"
 
 #include <nlohmann/json.hpp>
 
@@ -137,48 +138,10 @@ void print(std::ostream& out, const json& doc) {
 
 // ---------------------------------------------------------------- reading
 
-class Reader {
+// The format's own types on top of the checked accessors.
+class GraphReader : public JsonReader {
  public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
-
-  [[noreturn]] void fail(const std::string& where, const std::string& why) const {
-    throw InputError(source_ + ": " + where + ": " + why);
-  }
-
-  const json& member(const json& object, const char* key, const std::string& where) const {
-    auto it = object.find(key);
-    if (it == object.end()) fail(where, std::string("missing key '") + key + "'");
-    return *it;
-  }
-
-  const json& object(const json& parent, const char* key, const std::string& where) const {
-    const json& v = member(parent, key, where);
-    if (!v.is_object()) fail(path(where, key), "expected an object");
-    return v;
-  }
-
-  const json& array(const json& parent, const char* key, const std::string& where) const {
-    const json& v = member(parent, key, where);
-    if (!v.is_array()) fail(path(where, key), "expected an array");
-    return v;
-  }
-
-  std::string text(const json& v, const std::string& where) const {
-    if (!v.is_string()) fail(where, "expected a string");
-    return v.get<std::string>();
-  }
-
-  std::uint64_t count(const json& v, const std::string& where) const {
-    if (!v.is_number_unsigned()) fail(where, "expected a non-negative integer");
-    return v.get<std::uint64_t>();
-  }
-
-  Rational rational(const json& v, const std::string& where) const {
-    std::string t = text(v, where);
-    std::optional<Rational> q = parse_rational(t);
-    if (!q) fail(where, "'" + t + "' is not an exact rational");
-    return *q;
-  }
+  using JsonReader::JsonReader;
 
   std::optional<Vec3q> witness(const json& v, const std::string& where) const {
     if (v.is_null()) return std::nullopt;
@@ -349,11 +312,6 @@ class Reader {
     fail(where, "expected a non-negative integer, a string or an array of strings");
   }
 
-  static std::string path(const std::string& where, const std::string& key) {
-    return where.empty() ? key : where + "." + key;
-  }
-  static std::string index(const std::string& where, std::size_t i) { return where + "[" + std::to_string(i) + "]"; }
-
   SwitchingGraph graph(const json& doc, const ObjectInfo* expected) const {
     if (!doc.is_object()) fail("document", "expected a JSON object");
     std::string format = text(member(doc, "format", "document"), "format");
@@ -446,9 +404,6 @@ class Reader {
     }
     return g;
   }
-
- private:
-  std::string source_;
 };
 
 }  // namespace
@@ -462,15 +417,8 @@ std::string switching_graph_json(const SwitchingGraph& g) {
 }
 
 SwitchingGraph read_switching_graph(std::istream& in, const std::string& source, const ObjectInfo* expected) {
-  json doc;
-  try {
-    doc = json::parse(in);
-  } catch (const json::parse_error& e) {
-    std::string what = e.what();
-    std::size_t tag = what.find("] ");  // drop nlohmann's "[json.exception.parse_error.101] " prefix
-    throw InputError(source + ": not valid JSON: " + (tag == std::string::npos ? what : what.substr(tag + 2)));
-  }
-  return Reader(source).graph(doc, expected);
+  GraphReader reader(source);
+  return reader.graph(reader.parse(in), expected);
 }
 
 SwitchingGraph read_switching_graph_file(const std::string& path, const ObjectInfo* expected) {

@@ -1,6 +1,7 @@
 #include "graph/plan/plan_json.h"
 
 #include "core/errors.h"
+#include "graph/json_reader.h"
 
 #include <nlohmann/json.hpp>
 
@@ -40,31 +41,14 @@ std::string text(const Vec3q& p) {
 
 // ---------------------------------------------------------------- reading
 
-struct Reader {
-  std::string source;
+// The plan's own types on top of the checked accessors; `faces` bounds the face ids once it is read.
+struct PlanReader : JsonReader {
+  using JsonReader::JsonReader;
   std::size_t faces = 0;
 
-  [[noreturn]] void fail(const std::string& where, const std::string& why) const {
-    throw InputError(source + ": " + where + ": " + why);
-  }
-  const json& key(const json& j, const char* name, const std::string& where) const {
-    if (!j.is_object() || !j.contains(name)) fail(where, std::string("missing key '") + name + "'");
-    return j.at(name);
-  }
-  std::size_t index(const json& j, const std::string& where, std::size_t low, std::size_t high) const {
-    if (!j.is_number_unsigned() || j.get<std::size_t>() < low || j.get<std::size_t>() > high)
-      fail(where, "expected an integer from " + std::to_string(low) + " to " + std::to_string(high));
-    return j.get<std::size_t>();
-  }
   std::size_t face(const json& j, const std::string& where) const {
     if (faces == 0) fail(where, "the object has no faces");
-    return index(j, where, 0, faces - 1);
-  }
-  Rational rational(const json& j, const std::string& where) const {
-    if (!j.is_string()) fail(where, "expected a rational as a string such as \"1/5\"");
-    std::optional<Rational> q = parse_rational(j.get<std::string>());
-    if (!q) fail(where, "'" + j.get<std::string>() + "' is not a rational");
-    return *q;
+    return count_in(j, where, 0, faces - 1);
   }
   Vec3q point(const json& j, const std::string& where) const {
     if (!j.is_array() || j.size() != 3) fail(where, "expected a point [x, y, z]");
@@ -77,30 +61,30 @@ struct Reader {
 
   HandState state(const json& j, const std::string& where) const {
     HandState s;
-    const json& fingers = key(j, "fingers", where);
+    const json& fingers = member(j, "fingers", where);
     if (!fingers.is_array() || fingers.size() != hand_fingers) fail(where + ".fingers", "expected 5 fingers");
     for (std::size_t k = 0; k < hand_fingers; ++k) {
       const std::string w = where + ".fingers[" + std::to_string(k) + "]";
       if (fingers[k].is_null()) continue;
-      s.fingers[k] = FingerContact{face(key(fingers[k], "face", w), w + ".face"), point(key(fingers[k], "point", w), w + ".point")};
+      s.fingers[k] = FingerContact{face(member(fingers[k], "face", w), w + ".face"), point(member(fingers[k], "point", w), w + ".point")};
     }
-    const json& in_use = key(j, "in_use", where);
+    const json& in_use = member(j, "in_use", where);
     if (!in_use.is_array() || in_use.size() != 4) fail(where + ".in_use", "expected four finger numbers");
     for (std::size_t k = 0; k < 4; ++k)
-      s.in_use[k] = index(in_use[k], where + ".in_use[" + std::to_string(k) + "]", 1, hand_fingers) - 1;
-    s.x0 = point(key(j, "x0", where), where + ".x0");
+      s.in_use[k] = count_in(in_use[k], where + ".in_use[" + std::to_string(k) + "]", 1, hand_fingers) - 1;
+    s.x0 = point(member(j, "x0", where), where + ".x0");
     return s;
   }
 
   Move move(const json& j, const std::string& where) const {
     Move m;
-    const json& kind = key(j, "kind", where);
+    const json& kind = member(j, "kind", where);
     if (kind == "place") m.kind = MoveKind::place;
     else if (kind == "lift") m.kind = MoveKind::lift;
     else if (kind == "slide") m.kind = MoveKind::slide;
     else fail(where + ".kind", "expected place, lift or slide");
-    m.finger = index(key(j, "finger", where), where + ".finger", 1, hand_fingers) - 1;
-    m.face = face(key(j, "face", where), where + ".face");
+    m.finger = count_in(member(j, "finger", where), where + ".finger", 1, hand_fingers) - 1;
+    m.face = face(member(j, "face", where), where + ".face");
     m.from = optional_point(j, "from", where);
     m.to = optional_point(j, "to", where);
     m.x0 = optional_point(j, "x0", where);
@@ -164,24 +148,19 @@ void write_plan_text(std::ostream& out, const Plan& plan) {
 }
 
 Plan read_plan(std::istream& in, const std::string& source) {
-  json doc;
-  try {
-    doc = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError(source + ": not JSON (" + e.what() + ")");
-  }
-  Reader r{source};
+  PlanReader r(source);
+  const json doc = r.parse(in);
   if (!doc.is_object() || !doc.contains("format") || doc["format"] != plan_format)
     r.fail("format", std::string("expected \"") + plan_format + "\"");
   Plan plan;
-  const json& object = r.key(doc, "object", "object");
-  const json& faces = r.key(object, "faces", "object");
+  const json& object = r.member(doc, "object", "object");
+  const json& faces = r.member(object, "faces", "object");
   if (!faces.is_number_unsigned()) r.fail("object.faces", "expected a face count");
   r.faces = faces.get<std::size_t>();
-  const json& path = r.key(object, "path", "object"), &hash = r.key(object, "hash", "object");
+  const json& path = r.member(object, "path", "object"), &hash = r.member(object, "hash", "object");
   if (!path.is_string() || !hash.is_string()) r.fail("object", "path and hash must be strings");
   plan.object = {path.get<std::string>(), r.faces, hash.get<std::string>()};
-  plan.mu = r.rational(r.key(doc, "mu", "mu"), "mu");
+  plan.mu = r.rational(r.member(doc, "mu", "mu"), "mu");
   if (plan.mu <= 0) r.fail("mu", "must be positive");
   if (doc.contains("graph_method") && doc["graph_method"].is_string()) plan.graph_method = doc["graph_method"];
   if (doc.contains("cells")) {
@@ -195,8 +174,8 @@ Plan read_plan(std::istream& in, const std::string& source) {
       plan.cells.push_back(c);
     }
   }
-  const json& states = r.key(doc, "states", "states");
-  const json& moves = r.key(doc, "moves", "moves");
+  const json& states = r.member(doc, "states", "states");
+  const json& moves = r.member(doc, "moves", "moves");
   if (!states.is_array() || states.empty()) r.fail("states", "expected a non-empty array");
   if (!moves.is_array() || moves.size() + 1 != states.size()) r.fail("moves", "expected one move fewer than states");
   for (std::size_t k = 0; k < states.size(); ++k) plan.states.push_back(r.state(states[k], "states[" + std::to_string(k) + "]"));
