@@ -2,6 +2,7 @@
 
 #include "core/face_geometry.h"
 #include "core/errors.h"
+#include "core/precondition.h"
 
 #include <stdexcept>
 #include <string>
@@ -32,7 +33,7 @@ IntegerForm integer_form(const Vec3q& c, const Rational& o) {
 }
 
 FacePolygon face_polygon(const Polyhedron& polyhedron, std::size_t face) {
-  if (face >= polyhedron.faces.size()) throw std::out_of_range("face_polygon: no face " + std::to_string(face));
+  REGRASP_PRECONDITION(face < polyhedron.faces.size(), "no face " + std::to_string(face));
   const Face& input = polyhedron.faces[face];
   const std::string where = "face " + std::to_string(face) + ": ";
   const std::size_t k = input.vertices.size();

@@ -1,5 +1,7 @@
 #include "graph/switching_graph.h"
 
+#include "core/precondition.h"
+
 #include <algorithm>
 #include <iterator>
 
@@ -36,7 +38,10 @@ std::vector<std::pair<std::size_t, std::size_t>> three_face_pairs(const std::vec
   return pairs;
 }
 
-LinkKey make_link_key(const Combo& a, const Combo& b) { return a < b ? LinkKey{a, b} : LinkKey{b, a}; }
+LinkKey make_link_key(const Combo& a, const Combo& b) {
+  REGRASP_PRECONDITION(shares_three_faces(a, b), "the two combos of a link share exactly three faces");
+  return a < b ? LinkKey{a, b} : LinkKey{b, a};
+}
 
 std::array<std::size_t, 5> link_faces(const LinkKey& link) {
   std::array<std::size_t, 5> faces{};

@@ -1,7 +1,7 @@
 // The checker's plain arithmetic against known roots and values: polynomial division and gcd, Sturm
 // counts, integer polynomials and dyadic interval bounds, isolated roots and exact signs at them (the
 // interval route against the Sturm route and against independent values), and signs of sums of square roots.
-#include "core/errors.h"
+#include "core/precondition.h"
 #include "graph/check/dyadic_interval.h"
 #include "graph/check/integer_polynomial.h"
 #include "graph/check/rational_polynomial.h"
@@ -147,7 +147,7 @@ TEST(SquareRootSum, KnownSigns) {
   f.add(2, -1);
   f.add(0, 2);
   EXPECT_EQ(f.sign(), -1);
-  EXPECT_THROW(SquareRootSum({-1}), InputError);
+  EXPECT_THROW(SquareRootSum({-1}), PreconditionError);
 }
 
 TEST(IntegerPolynomial, ArithmeticSignsAndPseudoRemainders) {

@@ -49,7 +49,7 @@ void write_output_file(const std::string& path, const std::function<void(std::os
   temp += ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(temp, std::ios::binary);
-    if (!out) throw InputError(path + ": cannot write output file");
+    if (!out) throw OutputError(path + ": cannot write output file");
     try {
       write(out);
     } catch (...) {
@@ -60,14 +60,14 @@ void write_output_file(const std::string& path, const std::function<void(std::os
     out.close();
     if (!out) {
       fs::remove(temp);
-      throw InputError(path + ": write failed");
+      throw OutputError(path + ": write failed");
     }
   }
   std::error_code ec;
   fs::rename(temp, target, ec);
   if (ec) {
     fs::remove(temp);
-    throw InputError(path + ": cannot write output file (" + ec.message() + ")");
+    throw OutputError(path + ": cannot write output file (" + ec.message() + ")");
   }
 }
 

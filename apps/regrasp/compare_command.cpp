@@ -130,7 +130,7 @@ void run_compare(const CompareOptions& options) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(options.report, ec);
-  if (ec) throw InputError(options.report + ": cannot create the report directory (" + ec.message() + ")");
+  if (ec) throw OutputError(options.report + ": cannot create the report directory (" + ec.message() + ")");
   const std::string csv = to_csv(comparison_table(rows, true)), html = report_page(options.reference, reference, rows);
   write_output_file((fs::path(options.report) / "comparison.csv").string(), [&](std::ostream& out) { out << csv; });
   write_output_file((fs::path(options.report) / "index.html").string(), [&](std::ostream& out) { out << html; });

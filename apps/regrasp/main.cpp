@@ -1,8 +1,9 @@
 // regrasp: exact switching graphs and regrasp plans for a five-fingered hand (see README.md).
-// Exit status: 0 success, 1 bad input (InputError) or an output that cannot be written (OutputError),
-// 2 bad usage, 3 internal error (a broken precondition, or a DecisionFailure: core/errors.h).
+// Exit status: 0 success, 1 bad input (InputError), no plan (PlanFailure) or an output that cannot be
+// written (OutputError), 2 bad usage, 3 internal error (a broken precondition, or a DecisionFailure: core/errors.h).
 #include "apps/regrasp/commands.h"
 #include "core/errors.h"
+#include "graph/plan/plan_failure.h"
 
 #include <iostream>
 
@@ -17,6 +18,11 @@ int main(int argc, char** argv) {
   regrasp::cli::add_study_command(app);
   regrasp::cli::add_plan_command(app);
   regrasp::cli::add_verify_plan_command(app);
+  // The run's answer to the user (bad input, an unwritable output, no plan): one line, exit status 1.
+  const auto error = [](const std::exception& e) {
+    std::cerr << "regrasp: error: " << e.what() << '\n';
+    return 1;
+  };
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -25,11 +31,11 @@ int main(int argc, char** argv) {
     std::cerr << "regrasp: error: " << e.what() << " (see regrasp --help)\n";
     return 2;
   } catch (const regrasp::InputError& e) {
-    std::cerr << "regrasp: error: " << e.what() << '\n';
-    return 1;
+    return error(e);
   } catch (const regrasp::OutputError& e) {
-    std::cerr << "regrasp: error: " << e.what() << '\n';
-    return 1;
+    return error(e);
+  } catch (const regrasp::PlanFailure& e) {
+    return error(e);
   } catch (const std::exception& e) {
     std::cerr << "regrasp: internal error: " << e.what() << '\n';
     return 3;

@@ -14,7 +14,7 @@ namespace {
 void write_file(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
-  if (!out.flush()) throw regrasp::InputError(path.string() + ": cannot write");
+  if (!out.flush()) throw regrasp::OutputError(path.string() + ": cannot write");
 }
 
 }  // namespace

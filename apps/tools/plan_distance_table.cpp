@@ -1,6 +1,7 @@
 // Prints the table of papers/plans.md §7: for pairs of cells in one component of a switching graph (all, or random),
 // how often the roadmap plans from one combo to the other, by their distance in the cell graph (links),
 // each plan checked by the independent verifier (Proposition 1).
+#include "core/errors.h"
 #include "core/read_polyhedron.h"
 #include "core/stopwatch.h"
 #include "graph/graph_json.h"

@@ -157,7 +157,7 @@ int main(int argc, char** argv) {
     const double seconds = start.seconds();
     std::ofstream out(output, std::ios::binary);
     out << markdown(objects, options, seconds);
-    if (!out.flush()) throw InputError(output + ": cannot write");
+    if (!out.flush()) throw OutputError(output + ": cannot write");
     if (!report.empty()) write_study_report(report, objects, options, seconds);
     std::cout << "wrote " << output << " (" << fixed(seconds, 0) << " s)\n";
   } catch (const std::exception& e) {

@@ -150,7 +150,7 @@ int main(int argc, char** argv) {
     }
     std::ofstream out(output, std::ios::binary);
     out << markdown(runs, mu_text, seeds);
-    if (!out.flush()) throw InputError(output + ": cannot write");
+    if (!out.flush()) throw OutputError(output + ": cannot write");
     std::cout << "wrote " << output << "\n";
   } catch (const std::exception& e) {
     std::cerr << "sampling_tables: " << e.what() << "\n";

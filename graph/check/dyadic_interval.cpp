@@ -1,5 +1,6 @@
 #include "graph/check/dyadic_interval.h"
 
+#include "core/precondition.h"
 #include "graph/check/integer_polynomial.h"
 
 #include <algorithm>
@@ -18,9 +19,12 @@ Integer shifted_left(const Integer& x, long bits) {
 }  // namespace
 
 DyadicInterval::DyadicInterval(Integer lo, Integer hi, long exponent)
-    : lo_(std::move(lo)), hi_(std::move(hi)), exponent_(exponent) {}
+    : lo_(std::move(lo)), hi_(std::move(hi)), exponent_(exponent) {
+  REGRASP_PRECONDITION(lo_ <= hi_, "an interval lists its lower end first");
+}
 
 DyadicInterval DyadicInterval::enclosing(const Integer& lower, const Integer& upper, const Integer& d, long bits) {
+  REGRASP_PRECONDITION(d > 0 && lower <= upper, "a positive denominator and lower <= upper");
   Integer lo = shifted_left(lower, bits), hi = shifted_left(upper, bits);
   mpz_fdiv_q(lo.get_mpz_t(), lo.get_mpz_t(), d.get_mpz_t());
   mpz_cdiv_q(hi.get_mpz_t(), hi.get_mpz_t(), d.get_mpz_t());

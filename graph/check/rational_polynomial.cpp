@@ -1,5 +1,6 @@
 #include "graph/check/rational_polynomial.h"
 
+#include "core/precondition.h"
 #include "graph/check/dyadic_interval.h"
 
 #include <algorithm>
@@ -132,6 +133,8 @@ constexpr long largest_extra_bits = 1024;
 
 std::size_t count_real_roots(const std::vector<RationalPolynomial>& sturm, const Rational& a, const Rational& b) {
   if (sturm.empty()) throw std::invalid_argument("Sturm sequence of the zero polynomial");
+  // Only a < b is checked: every caller has just computed the signs of sturm[0] at a and b.
+  REGRASP_PRECONDITION(a < b, "an open interval (a, b)");
   return sign_changes(sturm, a) - sign_changes(sturm, b);
 }
 

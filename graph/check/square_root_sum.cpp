@@ -1,6 +1,6 @@
 #include "graph/check/square_root_sum.h"
 
-#include "core/errors.h"
+#include "core/precondition.h"
 
 namespace regrasp {
 namespace {
@@ -44,9 +44,8 @@ int sign_of(const Coefficients& c, const std::vector<Rational>& q, std::size_t k
 }  // namespace
 
 SquareRootSum::SquareRootSum(std::vector<Rational> radicands) : radicands_(std::move(radicands)) {
-  if (radicands_.size() > 16) throw InputError("SquareRootSum: at most 16 radicals");
-  for (const Rational& q : radicands_)
-    if (q < 0) throw InputError("SquareRootSum: a negative radicand " + to_string(q));
+  REGRASP_PRECONDITION(radicands_.size() <= 16, "at most 16 radicals");
+  for (const Rational& q : radicands_) REGRASP_PRECONDITION(q >= 0, "a negative radicand " + to_string(q));
   coefficients_.assign(std::size_t{1} << radicands_.size(), Rational(0));
 }
 

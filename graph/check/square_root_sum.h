@@ -14,7 +14,7 @@ namespace regrasp {
 
 class SquareRootSum {
  public:
-  // q_i >= 0 (InputError otherwise); at most 16 radicals.
+  // Precondition: q_i >= 0, at most 16 radicals.
   explicit SquareRootSum(std::vector<Rational> radicands);
   // Adds c * prod_{i in subset} sqrt(q_i); bit i of `subset` selects radical i.
   void add(unsigned subset, const Rational& c);

@@ -1,5 +1,7 @@
 #include "graph/plan/plan.h"
 
+#include "core/precondition.h"
+
 #include <algorithm>
 
 namespace regrasp {
@@ -15,7 +17,10 @@ const char* to_string(MoveKind kind) {
 
 Combo grasp_faces(const HandState& state) {
   Combo faces{};
-  for (std::size_t k = 0; k < 4; ++k) faces[k] = state.fingers[state.in_use[k]]->face;
+  for (std::size_t k = 0; k < 4; ++k) {
+    REGRASP_PRECONDITION(state.fingers[state.in_use[k]].has_value(), "the fingers of the grasp touch");
+    faces[k] = state.fingers[state.in_use[k]]->face;
+  }
   std::sort(faces.begin(), faces.end());
   return faces;
 }

@@ -158,7 +158,7 @@ bool write_plan_pictures(const std::string& directory, const Polyhedron& polyhed
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(directory, ec);
-  if (ec) throw InputError(directory + ": cannot create the pictures directory (" + ec.message() + ")");
+  if (ec) throw OutputError(directory + ": cannot create the pictures directory (" + ec.message() + ")");
   const bool converter = std::system("command -v rsvg-convert >/dev/null 2>&1") == 0;
   std::vector<std::string> names;
   for (std::size_t k = 0; k < plan.states.size(); ++k) {
@@ -168,13 +168,13 @@ bool write_plan_pictures(const std::string& directory, const Polyhedron& polyhed
     const fs::path svg = fs::path(directory) / (names.back() + ".svg");
     {
       std::ofstream out(svg);
-      if (!out) throw InputError(svg.string() + ": cannot write");
+      if (!out) throw OutputError(svg.string() + ": cannot write");
       write_state_svg(out, polyhedron, plan, k);
     }
     if (converter) {
       const fs::path png = fs::path(directory) / (names.back() + ".png");
       const std::string command = "rsvg-convert -o '" + png.string() + "' '" + svg.string() + "'";
-      if (std::system(command.c_str()) != 0) throw InputError(png.string() + ": rsvg-convert failed");
+      if (std::system(command.c_str()) != 0) throw OutputError(png.string() + ": rsvg-convert failed");
     }
   }
   std::ofstream html(fs::path(directory) / "index.html");

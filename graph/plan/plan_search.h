@@ -10,12 +10,12 @@
 // Sound, not complete: papers/plans.md §4 gives the cost model and what the roadmap can miss.
 #pragma once
 
-#include "core/errors.h"
 #include "core/polyhedron.h"
 #include "core/union_volume.h"
 #include "graph/plan/cell_portals.h"
 #include "graph/plan/plan_moves.h"
 #include "graph/plan/grasp_validity.h"
+#include "graph/plan/plan_failure.h"
 #include "graph/plan/plan.h"
 #include "graph/plan/cell_graph.h"
 #include "graph/switching_graph.h"
@@ -32,15 +32,6 @@ namespace regrasp {
 struct PlanOptions {
   bool fewest_switchings = false;
   AlignBy align_by = AlignBy::slide;  // how aligning fingers move; the search counts its moves (plans.md §3a)
-};
-
-// Why no plan: the start or goal is not a valid grasp, or the goal is not reachable. Carries the connected
-// components (Boost connected_components on the cell graph) of the start and goal cells when they exist.
-struct PlanFailure : InputError {
-  enum class Kind { invalid_start, invalid_goal, unreachable } kind;
-  GraspDefect defect = GraspDefect::none;
-  std::optional<std::size_t> start_component, goal_component;
-  PlanFailure(Kind k, const std::string& message) : InputError(message), kind(k) {}
 };
 
 class PlanRoadmap {

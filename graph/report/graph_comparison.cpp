@@ -1,6 +1,7 @@
 #include "graph/report/graph_comparison.h"
 
 #include "core/errors.h"
+#include "core/precondition.h"
 
 namespace regrasp {
 namespace {
@@ -77,6 +78,9 @@ void require_comparable(const SwitchingGraph& reference, const std::string& refe
 }
 
 GraphComparison compare_graphs(const SwitchingGraph& reference, const SwitchingGraph& other) {
+  REGRASP_PRECONDITION(other.object.faces == reference.object.faces && other.object.hash == reference.object.hash &&
+                           other.mu == reference.mu && other.combos == reference.combos,
+                       "require_comparable holds (same object, mu and combos)");
   GraphComparison result;
   result.cells = count(reference, reference.cells, other, other.cells,
                        [](const SwitchingGraph& g, const Combo& combo) { return verdict(find_cell(g, combo)); });

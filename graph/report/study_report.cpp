@@ -117,7 +117,7 @@ ReportTable sampling_table(const std::vector<StudyObject>& objects) {
 void write_file(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
-  if (!out.flush()) throw InputError(path.string() + ": cannot write the report file");
+  if (!out.flush()) throw OutputError(path.string() + ": cannot write the report file");
 }
 
 }  // namespace
@@ -196,7 +196,7 @@ void write_study_report(const std::string& directory, const std::vector<StudyObj
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(directory, ec);
-  if (ec) throw InputError(directory + ": cannot create the report directory (" + ec.message() + ")");
+  if (ec) throw OutputError(directory + ": cannot create the report directory (" + ec.message() + ")");
   const fs::path dir(directory);
   const auto plots = study_plots(objects);
   std::string figures;
