@@ -1,19 +1,14 @@
 // The wrench LP on CGAL's exact QP solver, every wrench scaled to a primitive integer vector first.
 #include "graph/plan/wrench_closure.h"
 
-#include <CGAL/Gmpz.h>
-#include <CGAL/QP_functions.h>
-#include <CGAL/QP_models.h>
+#include "core/exact_lp.h"
 
 #include <stdexcept>
 
 namespace regrasp {
 namespace {
 
-using ET = CGAL::Gmpz;
-using Program = CGAL::Quadratic_program<ET>;
-
-ET et(const Integer& z) { return ET(z.get_mpz_t()); }
+using namespace exact_lp;
 
 std::array<Integer, 6> integer_wrench(const Wrench& w) {
   Integer scale = 1;
@@ -54,15 +49,13 @@ WrenchClosure wrench_closure(const std::vector<Wrench>& wrenches) {
     lp.set_c(j, ET(1));
   }
   for (int r = 0; r < 6; ++r) lp.set_b(r, ET(0));
-  const CGAL::Quadratic_program_solution<ET> s = CGAL::solve_linear_program(lp, ET());
+  const Solution s = solve(lp);
   WrenchClosure out;
   out.rank = rank(wrenches);
   if (s.is_infeasible()) return out;  // no strictly positive combination is zero
   if (!s.is_optimal()) throw std::logic_error("wrench_closure: the LP is bounded below by n");
   out.positive_combination = true;
-  const CGAL::Quotient<ET> value = s.objective_value();
-  out.t = Rational(Integer(value.denominator().mpz()), Integer(value.numerator().mpz()));
-  out.t.canonicalize();  // the solver's quotients are not reduced (shared/STACK.md)
+  out.t = 1 / rational(s.objective_value());
   out.closure = out.rank == 6;
   return out;
 }

@@ -1,25 +1,14 @@
 // The piece LP on CGAL's exact QP solver: every row scaled to integers, CGAL::Gmpz as exact type.
 #include "quadric/faceted/piece_lp.h"
 
-#include <CGAL/Gmpz.h>
-#include <CGAL/QP_functions.h>
-#include <CGAL/QP_models.h>
+#include "core/exact_lp.h"
 
 #include <stdexcept>
 
 namespace regrasp {
 namespace {
 
-using ET = CGAL::Gmpz;
-using Program = CGAL::Quadratic_program<ET>;
-
-ET et(const Integer& z) { return ET(z.get_mpz_t()); }
-
-Rational rational(const CGAL::Quotient<ET>& q) {
-  Rational r(Integer(q.numerator().mpz()), Integer(q.denominator().mpz()));
-  r.canonicalize();  // the solver's quotients are not reduced (shared/STACK.md)
-  return r;
-}
+using namespace exact_lp;
 
 Integer abs_sum(const Vec3q& g) { return Rational(abs(g.x) + abs(g.y) + abs(g.z)).get_num(); }
 
@@ -41,7 +30,7 @@ PieceSolution solve_piece(const std::vector<const FacetedVolume*>& volumes) {
       lp.set_b(row, et(h.offset.get_num()));
       ++row;
     }
-  const CGAL::Quadratic_program_solution<ET> s = CGAL::solve_linear_program(lp, ET());
+  const Solution s = solve(lp);
   if (!s.is_optimal()) throw std::logic_error("solve_piece: the LP is always feasible and bounded");
 
   PieceSolution out;
