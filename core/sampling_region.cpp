@@ -191,8 +191,9 @@ std::array<Vec3q, kGenerators> polar_generators(const Vec3q& normal, const Ratio
   return g;
 }
 
-// One supporting half-space w.x <= b of a set P_i^{s_i}, exactly and as doubles for the search.
-struct HalfSpace {
+// One supporting half-space w.x <= b of a set P_i^{s_i}, exactly and as doubles for the search (the
+// opposite convention to quadric/faceted/faceted_volume.h's HalfSpace g.x >= b).
+struct SupportingHalfSpace {
   Vec3q w;
   Rational b;
   Vec3d wd;
@@ -204,7 +205,7 @@ Vec3d to_double(const Vec3q& v) { return convert<double>(v, [](const Rational& q
 
 // Per face and side: the half-spaces w.x <= max_{v in F} w.v for the generators w of (±K)°.
 // Index [i][side][j], side 0 for P+ (generators of K°) and 1 for P- (their negatives).
-using FaceHalfSpaces = std::array<std::array<std::array<HalfSpace, kGenerators>, 2>, 4>;
+using FaceHalfSpaces = std::array<std::array<std::array<SupportingHalfSpace, kGenerators>, 2>, 4>;
 
 FaceHalfSpaces face_half_spaces(const ComboFrame& frame, const Rational& mu, const Vec3q& u) {
   FaceHalfSpaces h;
@@ -229,7 +230,7 @@ FaceHalfSpaces face_half_spaces(const ComboFrame& frame, const Rational& mu, con
 
 // An exact dual certificate for u from three half-spaces: u = sum lambda_j w_j with lambda >= 0,
 // which gives u.x <= sum lambda_j b_j on their intersection. nullopt when lambda has a negative entry.
-std::optional<Rational> certified_bound(const std::array<const HalfSpace*, 3>& t, const Vec3q& u) {
+std::optional<Rational> certified_bound(const std::array<const SupportingHalfSpace*, 3>& t, const Vec3q& u) {
   const std::array<Vec3q, 3> rows{cross(t[1]->w, t[2]->w), cross(t[2]->w, t[0]->w), cross(t[0]->w, t[1]->w)};
   const Rational det = dot(t[0]->w, rows[0]);
   if (sgn(det) == 0) return std::nullopt;
@@ -246,9 +247,9 @@ std::optional<Rational> certified_bound(const std::array<const HalfSpace*, 3>& t
 // triples of half-spaces, or `cap` if none is smaller. The doubles only rank the triples; the value
 // used is re-derived and checked exactly.
 Rational piece_bound(const FaceHalfSpaces& faces, unsigned pattern, int k, int sign, const Rational& cap) {
-  std::vector<const HalfSpace*> hs;
+  std::vector<const SupportingHalfSpace*> hs;
   for (int i = 0; i < 4; ++i)
-    for (const HalfSpace& h : faces[i][(pattern >> i) & 1]) hs.push_back(&h);
+    for (const SupportingHalfSpace& h : faces[i][(pattern >> i) & 1]) hs.push_back(&h);
   const int n = static_cast<int>(hs.size());
   // Compact double copies for the O(n^3) ranking loop.
   std::vector<Vec3d> w(n);

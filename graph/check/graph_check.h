@@ -52,9 +52,8 @@ class GraphChecker {
   // Whether the four internal normals theta-positively span R^3 at mu (SPEC §2).
   bool theta_positively_spans(const Combo& combo) const;
 
-  struct Impl;
-
  private:
+  struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 
