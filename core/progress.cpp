@@ -59,6 +59,17 @@ void Progress::advance(std::uint64_t count) {
   draw(done);
 }
 
+void Progress::restart(std::string label, std::uint64_t total) {
+  std::lock_guard lock(draw_mutex_);
+  if (enabled_ && drawn_) std::fprintf(stderr, "\r\033[K");
+  drawn_ = false;
+  label_ = std::move(label);
+  total_ = total;
+  done_ = 0;
+  start_ = std::chrono::steady_clock::now();
+  next_draw_ns_ = 500'000'000;
+}
+
 void Progress::draw(std::uint64_t done) {
   std::lock_guard lock(draw_mutex_);
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();

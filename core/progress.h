@@ -21,6 +21,9 @@ class Progress {
 
   // Thread-safe; cheap when no redraw is due (one atomic add and a clock read).
   void advance(std::uint64_t count);
+  // Clears the line and counts afresh under a new label and total (the next phase of a run); not
+  // concurrently with advance.
+  void restart(std::string label, std::uint64_t total);
   bool enabled() const { return enabled_; }
 
   // The text of the line for `done` items after `seconds` (exposed for tests).

@@ -319,10 +319,10 @@ SwitchingGraph build_exact(const Polyhedron& polyhedron, const Rational& mu, std
 
   std::vector<CellResult> cells(combos.size());
   {
-    Progress progress("exact cells", combos.size(), !options.progress);
+    if (options.progress) options.progress->restart("exact cells", combos.size());
     tbb::parallel_for(std::size_t{0}, combos.size(), [&](std::size_t i) {
       cells[i] = decide_cell(decider, separations, combos[i], options.certificates);
-      progress.advance(1);
+      if (options.progress) options.progress->advance(1);
     });
   }
   Counts counts;
@@ -344,10 +344,10 @@ SwitchingGraph build_exact(const Polyhedron& polyhedron, const Rational& mu, std
     start.restart();
     const AlgebraicPieceDecider algebraic(polyhedron, mu);
     std::vector<std::optional<CellGeometry>> geometry(combos.size());
-    Progress progress("exact geometry", combos.size(), !options.progress);
+    if (options.progress) options.progress->restart("exact geometry", combos.size());
     tbb::parallel_for(std::size_t{0}, combos.size(), [&](std::size_t i) {
       if (cells[i].status != PieceStatus::empty) geometry[i] = algebraic.focus_cell_geometry(combos[i], cells[i].pieces);
-      progress.advance(1);
+      if (options.progress) options.progress->advance(1);
     });
     for (std::size_t i = 0; i < combos.size(); ++i) g.cells[combos[i]].geometry = std::move(geometry[i]);
     g.timing["geometry"] = start.seconds();
@@ -364,11 +364,11 @@ SwitchingGraph build_exact(const Polyhedron& polyhedron, const Rational& mu, std
 
   std::vector<LinkResult> links(candidates.size());
   {
-    Progress progress("exact links", candidates.size(), !options.progress);
+    if (options.progress) options.progress->restart("exact links", candidates.size());
     tbb::parallel_for(std::size_t{0}, candidates.size(), [&](std::size_t l) {
       links[l] = decide_link(decider, separations, volumes, combos, cells, candidates[l].first, candidates[l].second,
                              options.certificates);
-      progress.advance(1);
+      if (options.progress) options.progress->advance(1);
     });
   }
   std::uint64_t reused = 0;

@@ -11,6 +11,7 @@
 
 #include "core/combos.h"
 #include "core/polyhedron.h"
+#include "core/progress.h"
 #include "graph/switching_graph.h"
 #include "quadric/decision/piece_decision.h"
 
@@ -23,7 +24,7 @@ struct ExactOptions {
   bool include_touching = false;  // touching cells make link candidates too
   bool certificates = false;      // fill Cell::pieces and Link::pieces (PieceCertificate)
   bool geometry = false;          // fill Cell::geometry of every non-empty cell
-  bool progress = false;          // progress lines on stderr (when it is a terminal)
+  Progress* progress = nullptr;   // restarted for each phase (cells, geometry, links), advanced per item
 };
 
 // Inputs: polyhedron, mu > 0, its combos (sorted, as enumerate_combos returns them), options.
@@ -32,10 +33,10 @@ struct ExactOptions {
 // for every candidate (status, witness likewise for five faces); method "exact" with parameters mode,
 // include_touching, certificates, geometry; stats and timing (cells, links). The object is left to the
 // caller. Run in parallel (TBB); the graph does not depend on the thread count.
-// The record of one piece decision for the graph file: `sides` one '+'/'-' per face, in face order.
-PieceCertificate piece_certificate(const PieceDecision& decision, std::string sides);
-
 SwitchingGraph build_exact(const Polyhedron& polyhedron, const Rational& mu, std::vector<Combo> combos,
                            const ExactOptions& options);
+
+// The record of one piece decision for the graph file: `sides` one '+'/'-' per face, in face order.
+PieceCertificate piece_certificate(const PieceDecision& decision, std::string sides);
 
 }  // namespace regrasp

@@ -42,7 +42,7 @@ void BM_ExactGraph(benchmark::State& state) {
   tbb::task_arena one_thread(1);
   double cells = 0, links = 0;
   for (auto _ : state) {
-    one_thread.execute([&] { g = build_exact(p, c.mu, combos, {mode, false, false, false, false}); });
+    one_thread.execute([&] { g = build_exact(p, c.mu, combos, {mode, false, false, false, nullptr}); });
     cells += g.timing.at("cells");
     links += g.timing.at("links");
   }

@@ -90,8 +90,9 @@ SwitchingGraph run_faceted(GraphInput input) {
 
 SwitchingGraph run_exact(GraphInput input) {
   const GraphOptions& o = input.options;
+  Progress progress("exact", 0, o.quiet);
   const ExactOptions exact{o.exact_only ? DecisionMode::algebraic_only : DecisionMode::fast_then_algebraic,
-                           o.include_touching, o.certificates, o.geometry, !o.quiet};
+                           o.include_touching, o.certificates, o.geometry, &progress};
   return build_exact(input.polyhedron, input.mu, std::move(input.combos), exact);
 }
 

@@ -32,7 +32,8 @@ Timed build(const Polyhedron& p, const Rational& mu, const std::vector<Combo>& c
   ExactOptions o;
   o.mode = mode;
   o.include_touching = true;
-  o.progress = progress;
+  Progress line("exact", 0, !progress);
+  o.progress = &line;
   Timed t;
   const std::clock_t c0 = std::clock();
   Stopwatch w0;
