@@ -22,6 +22,9 @@ std::optional<PieceStatus> parse_piece_status(const std::string& text);
 // The status of a union of pieces: interior beats touching beats empty.
 PieceStatus strongest(PieceStatus a, PieceStatus b);
 
+// What settled a piece: the decider's fast path (rational certificates) or its algebraic path.
+enum class PiecePath { fast, algebraic };
+
 // One factor P_face^side of a piece.
 struct PieceFace {
   std::size_t face;

@@ -295,7 +295,7 @@ PieceCertificate piece_certificate(const PieceDecision& d, std::string sides) {
   c.algebraic_point = d.algebraic_point;
   if (d.certificate) c.dual = d.certificate->w;
   c.tangency = d.tangency;
-  c.path = d.path == DecisionPath::fast ? "fast" : "algebraic";
+  c.path = d.path == DecisionPath::fast ? PiecePath::fast : PiecePath::algebraic;
   return c;
 }
 

@@ -52,7 +52,7 @@ json piece_json(const PieceCertificate& piece) {
     for (const Vec3q& w : piece.dual) dual.push_back(witness_json(w));
   }
   if (piece.tangency) j["tangency"] = json::array({(*piece.tangency)[0], (*piece.tangency)[1]});
-  if (!piece.path.empty()) j["path"] = piece.path;
+  if (piece.path) j["path"] = *piece.path == PiecePath::fast ? "fast" : "algebraic";
   return j;
 }
 
@@ -277,9 +277,10 @@ class GraphReader : public JsonReader {
       p.tangency = factors;
     }
     if (v.contains("path")) {
-      p.path = text(v["path"], path(where, "path"));
-      if (p.path != "fast" && p.path != "algebraic")
-        fail(path(where, "path"), "unknown path '" + p.path + "' (expected fast or algebraic)");
+      const std::string t = text(v["path"], path(where, "path"));
+      if (t == "fast") p.path = PiecePath::fast;
+      else if (t == "algebraic") p.path = PiecePath::algebraic;
+      else fail(path(where, "path"), "unknown path '" + t + "' (expected fast or algebraic)");
     }
     return p;
   }

@@ -45,7 +45,7 @@ struct MethodInfo {
 // interior: `point` strictly inside every factor. empty: `dual` (one w per face) with sigma < 0.
 // touching: a witness in every factor (`point`, or `algebraic_point` when irrational) and a proof of no
 // interior: `dual` with sigma = 0, or `tangency` (two factor indices whose boundary surfaces touch at
-// algebraic_point with opposite normals). `path` is "fast" or "algebraic" (what decided it).
+// algebraic_point with opposite normals). `path`: what decided it (absent in older files).
 struct PieceCertificate {
   std::string sides;
   CellStatus status = CellStatus::empty;
@@ -53,7 +53,7 @@ struct PieceCertificate {
   std::optional<AlgebraicPointData> algebraic_point;
   std::vector<Vec3q> dual;
   std::optional<std::array<std::size_t, 2>> tangency;
-  std::string path;
+  std::optional<PiecePath> path;
   friend bool operator==(const PieceCertificate&, const PieceCertificate&) = default;
 };
 

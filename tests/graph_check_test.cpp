@@ -32,7 +32,7 @@ PieceCertificate certificate(const std::string& sides, CellStatus status) {
   PieceCertificate c;
   c.sides = sides;
   c.status = status;
-  c.path = "fast";
+  c.path = PiecePath::fast;
   return c;
 }
 
@@ -208,7 +208,7 @@ TEST(GraphCheckPieces, StripTangentToAFacePlane) {
   algebraic.algebraic_point = at_sqrt2({ints({10, 1}), ints({5}), ints({0, 5})}, 10,
                                        {"1.141421356237309504880168872421", "0.5", "0.707106781186547524400844362105"});
   algebraic.tangency = std::array<std::size_t, 2>{0, 1};
-  algebraic.path = "algebraic";
+  algebraic.path = PiecePath::algebraic;
   EXPECT_EQ(f.checker.piece_failure(piece, algebraic), std::nullopt);
   PieceCertificate rational = certificate("+-", CellStatus::touching);
   rational.point = Vec3q{q(11, 10), q(1, 2), q(1, 2)};
@@ -329,8 +329,7 @@ struct CertifiedGraph {
           cell.witness = v.point;
         } else {
           EXPECT_EQ(v.kind, PieceVerdict::Kind::empty);
-          PieceCertificate c{sides, CellStatus::empty, std::nullopt, std::nullopt, v.certificate->w, std::nullopt,
-                             "fast"};
+          PieceCertificate c{sides, CellStatus::empty, std::nullopt, std::nullopt, v.certificate->w, std::nullopt, PiecePath::fast};
           cell.pieces.push_back(c);
         }
       }
@@ -360,7 +359,7 @@ struct CertifiedGraph {
       std::vector<Vec3q> w;
       for (unsigned k = 0, j = 0; k < 5; ++k)
         w.push_back(std::find(a.begin(), a.end(), faces[k]) != a.end() ? it->dual[j++] : Vec3q{});
-      link.pieces.push_back({sides, CellStatus::empty, std::nullopt, std::nullopt, w, std::nullopt, "fast"});
+      link.pieces.push_back({sides, CellStatus::empty, std::nullopt, std::nullopt, w, std::nullopt, PiecePath::fast});
     }
     return link;
   }

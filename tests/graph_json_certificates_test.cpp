@@ -37,24 +37,24 @@ SwitchingGraph certified_graph() {
   a.status = CellStatus::touching;
   a.components = 1;
   PieceCertificate touching{"++--", CellStatus::touching, Vec3q{0, 0, 0}, std::nullopt,
-                            {Vec3q{0, 0, 1}, Vec3q{0, 0, -1}, Vec3q{}, Vec3q{}}, std::nullopt, "fast"};
+                            {Vec3q{0, 0, 1}, Vec3q{0, 0, -1}, Vec3q{}, Vec3q{}}, std::nullopt, PiecePath::fast};
   PieceCertificate tangent{"+-+-", CellStatus::touching, std::nullopt, sqrt2_point(), {},
-                           std::array<std::size_t, 2>{1, 3}, "algebraic"};
+                           std::array<std::size_t, 2>{1, 3}, PiecePath::algebraic};
   PieceCertificate empty{"----", CellStatus::empty, std::nullopt, std::nullopt,
                          {Vec3q{Rational(1, 3), 0, 0}, Vec3q{Rational(-1, 3), 0, 0}, Vec3q{}, Vec3q{}},
-                         std::nullopt, "fast"};
+                         std::nullopt, PiecePath::fast};
   a.pieces = {touching, tangent, empty};
   a.geometry = CellGeometry{{sqrt2_point(), sqrt2_point()}, {"-1.5", "0", "2"}, {"1.25", "3", "4.000001"}};
   g.cells[{0, 1, 2, 3}] = a;
   Cell b;
   b.witness = Vec3q{1, 2, 3};
   b.components = 1;
-  b.pieces = {PieceCertificate{"+++-", CellStatus::interior, Vec3q{1, 2, 3}, std::nullopt, {}, std::nullopt, ""}};
+  b.pieces = {PieceCertificate{"+++-", CellStatus::interior, Vec3q{1, 2, 3}, std::nullopt, {}, std::nullopt, std::nullopt}};
   g.cells[{0, 1, 2, 4}] = b;
   Link link;
   link.status = CellStatus::empty;
   link.pieces = {PieceCertificate{"+-+-+", CellStatus::empty, std::nullopt, std::nullopt,
-                                  {Vec3q{1, 0, 0}, Vec3q{-1, 0, 0}, Vec3q{}, Vec3q{}, Vec3q{}}, std::nullopt, "fast"}};
+                                  {Vec3q{1, 0, 0}, Vec3q{-1, 0, 0}, Vec3q{}, Vec3q{}, Vec3q{}}, std::nullopt, PiecePath::fast}};
   g.links[make_link_key({0, 1, 2, 3}, {0, 1, 2, 4})] = link;
   update_counts(g);
   return g;
