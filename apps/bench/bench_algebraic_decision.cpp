@@ -2,6 +2,7 @@
 // first combos of small bundled objects at mu = 1/5: CPU time per piece, with the share of interior /
 // touching / empty pieces as counters. (Cell geometry: bench_cell_geometry.)
 #include "core/combos.h"
+#include "core/piece.h"
 #include "core/read_polyhedron.h"
 #include "quadric/decision/algebraic_decision.h"
 
@@ -26,9 +27,7 @@ void BM_AlgebraicPiece(benchmark::State& state) {
   std::vector<std::vector<PieceFace>> pieces;
   for (std::size_t c = 0; c < combos.size() && c < kCombos; ++c)
     for (int s = 0; s < 16; ++s) {
-      std::vector<PieceFace> piece;
-      for (int k = 0; k < 4; ++k) piece.push_back({combos[c][k], (s >> k) & 1 ? Side::below : Side::above});
-      pieces.push_back(std::move(piece));
+      pieces.push_back(piece_of(combos[c], static_cast<PiecePattern>(s)));
     }
   if (pieces.empty()) {
     state.SkipWithError("no combos");

@@ -2,6 +2,7 @@
 // bundled objects at mu = 1/5: CPU time per cell, with the mean vertex count and the share of box axes
 // that are exact (tight) as counters. Piece statuses come from PieceDecider, outside the timing.
 #include "core/combos.h"
+#include "core/piece.h"
 #include "core/read_polyhedron.h"
 #include "quadric/decision/algebraic_decision.h"
 #include "quadric/decision/piece_decision.h"
@@ -28,9 +29,7 @@ void BM_CellGeometry(benchmark::State& state) {
     std::array<PieceStatus, 16> status{};
     bool any = false;
     for (unsigned s = 0; s < 16; ++s) {
-      std::vector<PieceFace> piece;
-      for (unsigned k = 0; k < 4; ++k) piece.push_back({c[k], (s >> k) & 1u ? Side::below : Side::above});
-      status[s] = decider.decide(piece).status;
+      status[s] = decider.decide(piece_of(c, s)).status;
       any = any || status[s] != PieceStatus::empty;
     }
     if (any) cells.emplace_back(c, status);

@@ -7,6 +7,7 @@
 // papers/graph-check.md §2 this took about 1 s per vertex.
 #include "core/combos.h"
 #include "core/geometry_hash.h"
+#include "core/piece.h"
 #include "core/read_polyhedron.h"
 #include "graph/check/graph_check.h"
 #include "quadric/decision/algebraic_decision.h"
@@ -40,9 +41,7 @@ void BM_CheckCellGeometry(benchmark::State& state) {
     Cell cell;
     cell.status = CellStatus::empty;
     for (unsigned s = 0; s < 16; ++s) {
-      std::vector<PieceFace> piece;
-      for (unsigned k = 0; k < 4; ++k) piece.push_back({c[k], (s >> k) & 1u ? Side::below : Side::above});
-      const PieceDecision d = decider.decide(piece);
+      const PieceDecision d = decider.decide(piece_of(c, s));
       status[s] = d.status;
       if (d.status == PieceStatus::interior) {
         cell.status = CellStatus::interior;

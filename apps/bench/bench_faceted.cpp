@@ -1,6 +1,7 @@
 // Faceted method costs on the 42-face objects (mu = 1/10): one piece LP (4 faces) at m = 8..64, a cell (its
 // 16 pieces, early exit) and a link (32 pieces); and the share of TRUE pieces the certificate fast path
 // settles with inner/outer pyramids at each m (reported as counters: settled_interior/empty per level).
+#include "core/piece.h"
 #include "core/read_polyhedron.h"
 #include "core/union_volume.h"
 #include "quadric/certificate_search.h"
@@ -45,7 +46,7 @@ void BM_PieceLp(benchmark::State& state) {
     const auto& s = sets[k % sets.size()];
     const unsigned pattern = static_cast<unsigned>(k++ % 16);
     std::vector<const FacetedVolume*> piece;
-    for (std::size_t j = 0; j < 4; ++j) piece.push_back(&v.volume(s[j], (pattern >> j) & 1u ? Side::below : Side::above));
+    for (std::size_t j = 0; j < 4; ++j) piece.push_back(&v.volume(s[j], side_of(pattern, j)));
     benchmark::DoNotOptimize(solve_piece(piece));
   }
   state.SetLabel(objects[state.range(0)]);
@@ -64,7 +65,7 @@ void BM_AllPieces(benchmark::State& state) {
     for (unsigned pattern = 0; pattern < (1u << faces); ++pattern) {
       std::vector<const FacetedVolume*> piece;
       for (std::size_t j = 0; j < faces; ++j)
-        piece.push_back(&v.volume(s[j], (pattern >> j) & 1u ? Side::below : Side::above));
+        piece.push_back(&v.volume(s[j], side_of(pattern, j)));
       benchmark::DoNotOptimize(solve_piece(piece));
     }
   }
@@ -86,7 +87,7 @@ void BM_CertifyPieces(benchmark::State& state) {
     for (const auto& s : sets)
       for (unsigned pattern = 0; pattern < 16; ++pattern) {
         std::vector<PieceFace> piece;
-        for (std::size_t j = 0; j < 4; ++j) piece.push_back({s[j], (pattern >> j) & 1u ? Side::below : Side::above});
+        for (std::size_t j = 0; j < 4; ++j) piece.push_back({s[j], side_of(pattern, j)});
         const PieceVerdict v = certify_piece(p, mu, u, ladder, piece);
         ++pieces;
         if (v.kind == PieceVerdict::Kind::interior) ++interior[v.facets];

@@ -3,6 +3,7 @@
 // is tried), so the time per ring is the difference of neighbours; and inscribed_pyramid alone.
 // random-42 at mu = 1/10: a 4-face empty cell piece and a 5-face piece with a face on both sides.
 #include "core/combos.h"
+#include "core/piece.h"
 #include "core/read_polyhedron.h"
 #include "quadric/certificates/inner_interior_point.h"
 #include "quadric/faceted/inscribed_pyramid.h"
@@ -36,7 +37,7 @@ std::vector<PieceFace> piece(int factors) {
   }
   const PieceDecider fast(object(), kMu, DecisionMode::fast_then_algebraic);
   for (unsigned pattern = 0; pattern < 16; ++pattern) {
-    for (unsigned k = 0; k < 4; ++k) out[k].side = (pattern >> k) & 1u ? Side::below : Side::above;
+    for (unsigned k = 0; k < 4; ++k) out[k].side = side_of(pattern, k);
     if (fast.decide(out).status == PieceStatus::empty) break;
   }
   return out;

@@ -4,6 +4,7 @@
 // decider deciding every piece of every combo and, as a builder would, every link piece whose two
 // four-face sub-pieces are non-empty (the whole graph's piece work from a cold start).
 #include "core/combos.h"
+#include "core/piece.h"
 #include "core/read_polyhedron.h"
 #include "quadric/decision/piece_decision.h"
 
@@ -30,7 +31,7 @@ struct Workload {
 
 std::vector<PieceFace> pattern_piece(const std::vector<std::size_t>& faces, unsigned pattern) {
   std::vector<PieceFace> piece;
-  for (std::size_t k = 0; k < faces.size(); ++k) piece.push_back({faces[k], (pattern >> k) & 1 ? Side::below : Side::above});
+  for (std::size_t k = 0; k < faces.size(); ++k) piece.push_back({faces[k], side_of(pattern, k)});
   return piece;
 }
 
@@ -47,7 +48,7 @@ const Workload& workload(int i, const Rational& mu) {
       w.cell_pieces.push_back(pattern_piece({combos[c].begin(), combos[c].end()}, s));
       // Where two pieces of the cell differing in face k's side meet: face k on both sides.
       for (std::size_t k = 0; k < 4; ++k)
-        if (!((s >> k) & 1)) {
+        if (side_of(s, k) == Side::above) {
           std::vector<PieceFace> meet = w.cell_pieces.back();
           meet.push_back({combos[c][k], Side::below});
           w.meeting_pieces.push_back(std::move(meet));

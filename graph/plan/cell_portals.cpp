@@ -90,7 +90,7 @@ std::optional<Portal> PortalFinder::find(const GraspVolumes& volumes, PiecePatte
   // Exact pruning: x* in F_slot with s_j h_j(x*) > 0 needs a corner of F_slot strictly on that side of
   // plane j (on a convex object, only s_j = + can hold).
   for (std::size_t j = 0; j < 4; ++j)
-    if (j != slot && !reaches(*volumes[slot], *volumes[j], (pattern >> j) & 1 ? Side::below : Side::above))
+    if (j != slot && !reaches(*volumes[slot], *volumes[j], side_of(pattern, j)))
       return std::nullopt;
   // The plane of F_slot in frame coordinates: x' = origin + u e1 + v e2; w is a dummy third variable.
   std::vector<Vec3d> corners;
@@ -109,7 +109,7 @@ std::optional<Portal> PortalFinder::find(const GraspVolumes& volumes, PiecePatte
   }
   for (std::size_t j = 0; j < 4; ++j) {
     if (j == slot) continue;
-    const Side side = (pattern >> j) & 1 ? Side::below : Side::above;
+    const Side side = side_of(pattern, j);
     for (const LpRow& r : rows(volumes[j]->face(), side))
       lp.push_back(plane_row({r.a[0], r.a[1], r.a[2]}, r.b, origin, e1, e2));
   }
@@ -130,7 +130,7 @@ std::vector<Portal> PortalFinder::portals(const GraspVolumes& volumes) {
   std::vector<Portal> out;
   for (std::size_t slot = 0; slot < 4; ++slot)
     for (PiecePattern pattern = 0; pattern < 16; ++pattern) {
-      if ((pattern >> slot) & 1) continue;
+      if (side_of(pattern, slot) == Side::below) continue;
       if (std::optional<Portal> p = find(volumes, pattern, slot)) out.push_back(std::move(*p));
     }
   return out;

@@ -7,13 +7,13 @@
 // of F_i over inner faceted pyramids proposes x*; exact tests decide. Not finding one proves nothing.
 #pragma once
 
+#include "core/piece.h"
 #include "core/polyhedron.h"
 #include "graph/plan/plan_moves.h"
 #include "quadric/faceted/double_piece_lp.h"
 #include "quadric/faceted/lp_frame.h"
 
 #include <cstddef>
-#include <cstdint>
 #include <map>
 #include <tuple>
 #include <optional>
@@ -21,9 +21,6 @@
 #include <vector>
 
 namespace regrasp {
-
-// Sign patterns of a cell's pieces: bit j set iff the piece lies below face j (h_j < 0), in slot order.
-using PiecePattern = std::uint32_t;
 
 struct Portal {
   std::size_t slot = 0;     // the face whose polygon is crossed

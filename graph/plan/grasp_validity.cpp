@@ -1,6 +1,7 @@
 #include "graph/plan/grasp_validity.h"
 
 #include "core/contact_region.h"
+#include "core/piece.h"
 #include "core/theta_spanning.h"
 #include "quadric/faceted/faceted_pyramid.h"
 #include "quadric/faceted/faceted_volume.h"
@@ -38,11 +39,11 @@ bool strictly_in_double_cone(const Vec3q& x, const FingerContact& c, const Vec3q
 
 // The LP of one sign pattern: x in p_i + s_i Pyr_i for every i, Pyr_i = {d : f·d >= 0 for its facets f}.
 PieceSolution cone_lp(const std::array<FingerContact, 4>& contacts, const std::array<FacetedPyramid, 4>& pyramids,
-                      unsigned pattern) {
+                      PiecePattern pattern) {
   std::array<FacetedVolume, 4> cones;
   std::vector<const FacetedVolume*> pointers;
   for (std::size_t i = 0; i < 4; ++i) {
-    const Rational s = (pattern >> i) & 1 ? -1 : 1;
+    const Rational s = side_of(pattern, i) == Side::below ? -1 : 1;
     for (const Vec3q& f : pyramids[i].facet_normals) {
       const Vec3q g = s * f;
       cones[i].halfspaces.push_back(HalfSpace{g, dot(g, contacts[i].point)});
@@ -89,7 +90,7 @@ GraspValidity check_grasp(const Polyhedron& polyhedron, const Rational& mu, cons
       outer[i] = faceted_pyramid(normals[i], mu, facets, PyramidKind::outer);
     }
     bool all_outer_empty = true;
-    for (unsigned pattern = 0; pattern < 16; ++pattern) {
+    for (PiecePattern pattern = 0; pattern < 16; ++pattern) {
       const PieceSolution s = cone_lp(contacts, inner, pattern);
       if (s.status == PieceStatus::interior && strictly_concurrent(s.point)) return {GraspDefect::none, "", s.point};
       if (cone_lp(contacts, outer, pattern).status != PieceStatus::empty) all_outer_empty = false;
