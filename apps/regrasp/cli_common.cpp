@@ -30,6 +30,14 @@ void add_mu_option(CLI::App& command, std::string& text) {
       ->capture_default_str();
 }
 
+void add_threads_option(CLI::App& command, unsigned& threads, const std::string& help) {
+  command.add_option("--threads", threads, help)->check(CLI::Range(0u, 4096u))->capture_default_str();
+}
+
+ThreadLimit::ThreadLimit(unsigned threads) {
+  if (threads > 0) control_.emplace(tbb::global_control::max_allowed_parallelism, threads);
+}
+
 Rational parse_mu(const std::string& text) {
   std::optional<Rational> mu = parse_rational(text);
   if (!mu) throw InputError("--mu: '" + text + "' is not a number (write an exact rational such as 1/5 or 0.2)");

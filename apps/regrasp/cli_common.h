@@ -7,10 +7,12 @@
 #include "graph/switching_graph.h"
 
 #include <CLI/CLI.hpp>
+#include <tbb/global_control.h>
 
 #include <functional>
 #include <iosfwd>
 #include <map>
+#include <optional>
 #include <string>
 
 namespace regrasp::cli {
@@ -28,6 +30,17 @@ ObjectInfo describe_object(const std::string& path, const Polyhedron& p);
 // --mu: an exact rational friction coefficient, 0 < mu (text like "1/5" or "0.2").
 void add_mu_option(CLI::App& command, std::string& text);
 Rational parse_mu(const std::string& text);
+
+// --threads N (0: all cores, the default); `help` is the command's own wording.
+void add_threads_option(CLI::App& command, unsigned& threads, const std::string& help);
+// Caps TBB's worker threads at `threads` (0: no cap) for as long as it lives.
+class ThreadLimit {
+ public:
+  explicit ThreadLimit(unsigned threads);
+
+ private:
+  std::optional<tbb::global_control> control_;
+};
 
 // An option taking one of the names in `choices`, stored as the named value; help and errors list the
 // names (CLI11's CheckedTransformer would show the enum's integers as well).

@@ -12,8 +12,6 @@
 #include "graph/graph_json.h"
 #include "graph/sampling_builder.h"
 
-#include <tbb/global_control.h>
-
 #include <charconv>
 #include <cstdio>
 #include <iostream>
@@ -106,8 +104,7 @@ const std::map<std::string, MethodRunner>& methods() {
 
 void run_graph(const GraphOptions& options) {
   Stopwatch start;
-  std::optional<tbb::global_control> threads;
-  if (options.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, options.threads);
+  const ThreadLimit threads(options.threads);
   Rational mu = parse_mu(options.mu);
   MethodRunner method = methods().at(options.method);  // CLI11 has checked the name
 
@@ -148,9 +145,7 @@ void add_graph_command(CLI::App& app) {
       ->capture_default_str();
   command->add_option("-o,--output", options->output, "Output file (regrasp-switching-graph/1 JSON; - for stdout)")
       ->required();
-  command->add_option("--threads", options->threads, "Worker threads (0: all cores); results do not depend on it")
-      ->check(CLI::Range(0u, 4096u))
-      ->capture_default_str();
+  add_threads_option(*command, options->threads, "Worker threads (0: all cores); results do not depend on it");
   command->add_flag("--quiet", options->quiet, "No progress line");
 
   CLI::Option_group* sampling = command->add_option_group("sampling", "Options of --method sampling");

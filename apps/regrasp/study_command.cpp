@@ -9,12 +9,9 @@
 #include "graph/report/study.h"
 #include "graph/report/study_report.h"
 
-#include <tbb/global_control.h>
-
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <optional>
 
 namespace regrasp::cli {
 namespace {
@@ -41,8 +38,7 @@ std::string graph_file_name(const SwitchingGraph& g) {
 
 void run_study_command(const StudyCommandOptions& o) {
   Stopwatch start;
-  std::optional<tbb::global_control> threads;
-  if (o.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
+  const ThreadLimit threads(o.threads);
   StudyOptions options;
   options.mu = parse_mu(o.mu);
   options.facets = o.facets;
@@ -84,9 +80,7 @@ void add_study_command(CLI::App& app) {
   command->add_option("--seeds", options->seeds, "Seeds 1..N for every sample count")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1000000}))
       ->capture_default_str();
-  command->add_option("--threads", options->threads, "Worker threads (0: all cores)")
-      ->check(CLI::Range(0u, 4096u))
-      ->capture_default_str();
+  add_threads_option(*command, options->threads, "Worker threads (0: all cores)");
   command->add_flag("--keep-graphs", options->keep_graphs,
                     "Also write the faceted graphs and the seed-1 sampling graphs to DIR/graphs/");
   command->add_flag("--quiet", options->quiet, "No progress on stderr");
