@@ -171,13 +171,13 @@ Rational six_volume(const std::vector<Vec3q>& vertices, const std::vector<Face>&
 
 // Keeps only the vertices some face uses, in their input order.
 Polyhedron compact(const std::vector<Vec3q>& vertices, std::vector<Face> faces) {
-  constexpr std::size_t unused = static_cast<std::size_t>(-1);
-  std::vector<std::size_t> new_id(vertices.size(), unused);
+  constexpr std::size_t kUnused = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> new_id(vertices.size(), kUnused);
   for (const Face& face : faces)
     for (std::size_t v : face.vertices) new_id[v] = 0;
   Polyhedron p;
   for (std::size_t v = 0; v < vertices.size(); ++v)
-    if (new_id[v] != unused) {
+    if (new_id[v] != kUnused) {
       new_id[v] = p.vertices.size();
       p.vertices.push_back(vertices[v]);
     }

@@ -7,7 +7,7 @@ namespace regrasp {
 
 namespace {
 
-constexpr std::int64_t redraw_interval_ns = 250'000'000;  // four redraws a second at most
+constexpr std::int64_t kRedrawIntervalNs = 250'000'000;  // four redraws a second at most
 
 std::string seconds_text(double s) {
   char buf[32];
@@ -55,7 +55,7 @@ void Progress::advance(std::uint64_t count) {
                          std::chrono::steady_clock::now() - start_).count();
   std::int64_t due = next_draw_ns_.load(std::memory_order_relaxed);
   // One thread wins the redraw; the others carry on counting.
-  if (now < due || !next_draw_ns_.compare_exchange_strong(due, now + redraw_interval_ns)) return;
+  if (now < due || !next_draw_ns_.compare_exchange_strong(due, now + kRedrawIntervalNs)) return;
   draw(done);
 }
 

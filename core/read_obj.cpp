@@ -13,7 +13,7 @@
 namespace regrasp {
 namespace {
 
-constexpr std::array<std::string_view, 8> ignored_statements = {"vt", "vn", "vp", "g", "o", "s", "usemtl", "mtllib"};
+constexpr std::array<std::string_view, 8> kIgnoredStatements = {"vt", "vn", "vp", "g", "o", "s", "usemtl", "mtllib"};
 
 bool is_signed_integer(std::string_view s) {
   if (!s.empty() && s.front() == '-') s.remove_prefix(1);
@@ -71,7 +71,7 @@ RawMesh read_obj(std::string_view text, const std::string& source) {
       for (std::string_view item : args) facet.push_back(read_face_vertex(item, mesh.vertices.size(), source, line->number));
       mesh.facets.push_back(std::move(facet));
       face_line.push_back(line->number);
-    } else if (std::find(ignored_statements.begin(), ignored_statements.end(), statement) == ignored_statements.end()) {
+    } else if (std::find(kIgnoredStatements.begin(), kIgnoredStatements.end(), statement) == kIgnoredStatements.end()) {
       fail_at_line(source, line->number, "unsupported OBJ statement '" + std::string(statement) + "'");
     }
   }

@@ -107,13 +107,13 @@ std::uint32_t little_endian_u32(const unsigned char* p) {
 }
 
 RawMesh read_binary_stl(std::string_view bytes, const std::string& source) {
-  constexpr std::uint64_t header = 84, record = 50;
-  if (bytes.size() < header)
+  constexpr std::uint64_t kHeader = 84, kRecord = 50;
+  if (bytes.size() < kHeader)
     throw InputError(source + ": truncated binary STL (" + std::to_string(bytes.size()) +
                      " bytes, shorter than the 84-byte header)");
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
   const std::uint64_t count = little_endian_u32(data + 80);
-  const std::uint64_t expected = header + record * count;
+  const std::uint64_t expected = kHeader + kRecord * count;
   if (bytes.size() < expected)
     throw InputError(source + ": truncated binary STL: its header announces " + std::to_string(count) +
                      " triangles (" + std::to_string(expected) + " bytes), the file has " +
@@ -123,7 +123,7 @@ RawMesh read_binary_stl(std::string_view bytes, const std::string& source) {
                      " bytes after its " + std::to_string(count) + " triangles");
   VertexWelder welder;
   for (std::uint64_t t = 0; t < count; ++t) {
-    const unsigned char* r = data + header + record * t;
+    const unsigned char* r = data + kHeader + kRecord * t;
     auto coordinate = [&](int k) { return std::bit_cast<float>(little_endian_u32(r + 4 * k)); };
     const std::string where = source + ": triangle " + std::to_string(t) + ": ";
     for (int k = 0; k < 3; ++k)  // the stored normal is checked, not used: the vertex order decides

@@ -77,7 +77,7 @@ json parameter_json(const MethodParameter& p) {
 
 json document(const SwitchingGraph& g) {
   json doc = json::object();
-  doc["format"] = switching_graph_format;
+  doc["format"] = kSwitchingGraphFormat;
   doc["object"] = {{"path", g.object.path}, {"faces", g.object.faces}, {"hash", g.object.hash}};
   doc["mu"] = to_string(g.mu);
   json parameters = json::object();
@@ -316,8 +316,8 @@ class GraphReader : public JsonReader {
   SwitchingGraph graph(const json& doc, const ObjectInfo* expected) const {
     if (!doc.is_object()) fail("document", "expected a JSON object");
     std::string format = text(member(doc, "format", "document"), "format");
-    if (format != switching_graph_format)
-      fail("format", "unknown format '" + format + "' (expected " + switching_graph_format + ")");
+    if (format != kSwitchingGraphFormat)
+      fail("format", "unknown format '" + format + "' (expected " + kSwitchingGraphFormat + ")");
 
     SwitchingGraph g;
     const json& object_json = object(doc, "object", "document");

@@ -9,7 +9,7 @@
 
 namespace regrasp {
 
-inline constexpr const char* switching_graph_format = "regrasp-switching-graph/1";
+inline constexpr const char* kSwitchingGraphFormat = "regrasp-switching-graph/1";
 
 // Deterministic: keys and arrays sorted, one cell or link per line; equal graphs give equal bytes.
 void write_switching_graph(std::ostream& out, const SwitchingGraph& g);

@@ -16,7 +16,7 @@ namespace regrasp {
 
 namespace {
 
-constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+constexpr std::uint32_t kNoSample = std::numeric_limits<std::uint32_t>::max();
 
 // seed_seq's mixing and mt19937_64's seeding from it are specified by the C++ standard, and the double
 // is built from the top 53 bits by hand: the sequence is the same with every standard library.
@@ -201,20 +201,20 @@ class ChunkSampler {
 }  // namespace
 
 Vec3d sample_point(std::uint64_t seed, const Vec3d& lo, const Vec3d& hi, std::uint64_t index) {
-  std::mt19937_64 generator = chunk_generator(seed, index / sampling_chunk_size);
+  std::mt19937_64 generator = chunk_generator(seed, index / kSamplingChunkSize);
   Vec3d p{};
-  for (std::uint64_t k = 0; k <= index % sampling_chunk_size; ++k) p = draw_point(generator, lo, hi);
+  for (std::uint64_t k = 0; k <= index % kSamplingChunkSize; ++k) p = draw_point(generator, lo, hi);
   return p;
 }
 
 SwitchingGraph build_by_sampling(const Polyhedron& polyhedron, const Rational& mu, std::vector<Combo> combos,
                                  const SamplingOptions& options) {
-  if (options.samples >= none)
+  if (options.samples >= kNoSample)
     throw InputError("samples: " + std::to_string(options.samples) + " is more than the limit " +
-                     std::to_string(none - 1));
+                     std::to_string(kNoSample - 1));
   const std::size_t n = polyhedron.faces.size();
   const std::size_t samples = static_cast<std::size_t>(options.samples);
-  const std::size_t chunks = (samples + sampling_chunk_size - 1) / sampling_chunk_size;
+  const std::size_t chunks = (samples + kSamplingChunkSize - 1) / kSamplingChunkSize;
   std::sort(combos.begin(), combos.end());
   SwitchingGraph g;
   g.mu = mu;
@@ -235,30 +235,30 @@ SwitchingGraph build_by_sampling(const Polyhedron& polyhedron, const Rational& m
   std::vector<ChunkFinds> finds(chunks);
   ChunkSampler sampler(volumes, combo_index, link_index, combos.size(), options.seed, lo, hi);
   tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t chunk) {
-    std::size_t first = chunk * sampling_chunk_size, last = std::min(samples, first + sampling_chunk_size);
+    std::size_t first = chunk * kSamplingChunkSize, last = std::min(samples, first + kSamplingChunkSize);
     finds[chunk] = sampler(chunk, first, last, points);
     if (options.progress) options.progress->advance(last - first);
   });
-  std::vector<std::uint32_t> cell_witness(combos.size(), none), link_witness(link_index.size(), none);
+  std::vector<std::uint32_t> cell_witness(combos.size(), kNoSample), link_witness(link_index.size(), kNoSample);
   std::uint64_t exact_tests = 0;
   for (const ChunkFinds& chunk : finds) {  // chunks in sample order: the first one seen is the smallest
     for (auto [c, s] : chunk.cells)
-      if (cell_witness[c] == none) cell_witness[c] = s;
+      if (cell_witness[c] == kNoSample) cell_witness[c] = s;
     for (auto [id, s] : chunk.links)
-      if (link_witness[id] == none) link_witness[id] = s;
+      if (link_witness[id] == kNoSample) link_witness[id] = s;
     exact_tests += chunk.exact_tests;
   }
   g.timing["sampling"] = start.seconds();
 
   // A sample proves a cell or link interior; what no sample hit stays unclassified.
   for (std::uint32_t c = 0; c < combos.size(); ++c)
-    if (cell_witness[c] != none) {
+    if (cell_witness[c] != kNoSample) {
       Cell& cell = g.cells[combos[c]];
       cell.status = CellStatus::interior;
       cell.witness = exact(points[cell_witness[c]]);
     }
   for (std::size_t id = 0; id < link_index.size(); ++id)
-    if (link_witness[id] != none) {
+    if (link_witness[id] != kNoSample) {
       Link& link = g.links[LinkKey{combos[link_index.owner(id)], combos[link_index.partner(id)]}];
       link.status = CellStatus::interior;
       link.witness = exact(points[link_witness[id]]);
@@ -270,7 +270,7 @@ SwitchingGraph build_by_sampling(const Polyhedron& polyhedron, const Rational& m
   g.method.parameters = {{"samples", options.samples},
                          {"seed", options.seed},
                          {"generator", std::string("mt19937_64, seed_seq(seed, chunk), 53-bit uniform")},
-                         {"chunk_size", std::uint64_t{sampling_chunk_size}},
+                         {"chunk_size", std::uint64_t{kSamplingChunkSize}},
                          {"region_min", corner(options.region.lo)},
                          {"region_max", corner(options.region.hi)}};
   g.stats["samples"] = options.samples;

@@ -17,7 +17,7 @@ namespace regrasp {
 
 // Samples come in chunks of this many; chunk k is drawn from its own generator seeded from (seed, k),
 // so the result does not depend on the thread count and N samples are a prefix of N' > N samples.
-inline constexpr std::size_t sampling_chunk_size = 1024;
+inline constexpr std::size_t kSamplingChunkSize = 1024;
 
 struct SamplingOptions {
   std::uint64_t samples = 20000;  // at most 2^32 - 1

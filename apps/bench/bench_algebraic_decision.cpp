@@ -15,10 +15,10 @@ namespace {
 
 using namespace regrasp;
 
-const char* objects[] = {"paper-a-14.off", "truncated-octahedron.off", "random-20.off"};
+const char* kObjects[] = {"paper-a-14.off", "truncated-octahedron.off", "random-20.off"};
 constexpr std::size_t kCombos = 2;
 
-Polyhedron object(int i) { return read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + objects[i]); }
+Polyhedron object(int i) { return read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + kObjects[i]); }
 
 void BM_AlgebraicPiece(benchmark::State& state) {
   const Rational mu(1, 5);
@@ -44,7 +44,7 @@ void BM_AlgebraicPiece(benchmark::State& state) {
   state.counters["s_per_piece"] = benchmark::Counter(static_cast<double>(pieces.size()),
                                                      benchmark::Counter::kIsIterationInvariantRate |
                                                          benchmark::Counter::kInvert);
-  state.SetLabel(objects[state.range(0)]);
+  state.SetLabel(kObjects[state.range(0)]);
 }
 BENCHMARK(BM_AlgebraicPiece)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Iterations(1);
 

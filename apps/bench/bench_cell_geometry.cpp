@@ -16,13 +16,13 @@ namespace {
 
 using namespace regrasp;
 
-const char* objects[] = {"tetrahedron.off", "octahedron.off", "truncated-tetrahedron.off", "paper-a-14.off",
+const char* kObjects[] = {"tetrahedron.off", "octahedron.off", "truncated-tetrahedron.off", "paper-a-14.off",
                          "truncated-octahedron.off", "random-20.off"};
 constexpr std::size_t kCells = 3;
 
 void BM_CellGeometry(benchmark::State& state) {
   const Rational mu(1, 5);
-  const Polyhedron p = read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + objects[state.range(0)]);
+  const Polyhedron p = read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + kObjects[state.range(0)]);
   const PieceDecider decider(p, mu, DecisionMode::fast_then_algebraic);
   std::vector<std::pair<Combo, std::array<PieceStatus, 16>>> cells;
   for (const Combo& c : enumerate_combos(face_normals(p), mu)) {
@@ -53,7 +53,7 @@ void BM_CellGeometry(benchmark::State& state) {
   state.counters["s_per_cell"] = benchmark::Counter(static_cast<double>(cells.size()),
                                                     benchmark::Counter::kIsIterationInvariantRate |
                                                         benchmark::Counter::kInvert);
-  state.SetLabel(objects[state.range(0)]);
+  state.SetLabel(kObjects[state.range(0)]);
 }
 BENCHMARK(BM_CellGeometry)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->Iterations(1);
 

@@ -22,12 +22,12 @@ namespace {
 
 using namespace regrasp;
 
-const char* objects[] = {"paper-a-14.off", "truncated-octahedron.off"};
+const char* kObjects[] = {"paper-a-14.off", "truncated-octahedron.off"};
 constexpr std::size_t kCells = 3;
 
 void BM_CheckCellGeometry(benchmark::State& state) {
   const Rational mu(1, 5);
-  const std::string name = objects[state.range(0)];
+  const std::string name = kObjects[state.range(0)];
   const Polyhedron p = read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + name);
   const PieceDecider decider(p, mu, DecisionMode::fast_then_algebraic);
   const AlgebraicPieceDecider algebraic(p, mu);

@@ -18,12 +18,12 @@ namespace {
 
 using namespace regrasp;
 
-const char* objects[] = {"paper-d-42.off", "random-42.off"};
+const char* kObjects[] = {"paper-d-42.off", "random-42.off"};
 
 const Polyhedron& object(int i) {
   static const std::vector<Polyhedron> all = [] {
     std::vector<Polyhedron> v;
-    for (const char* name : objects) v.push_back(read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + name));
+    for (const char* name : kObjects) v.push_back(read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + name));
     return v;
   }();
   return all[i];
@@ -49,7 +49,7 @@ void BM_PieceLp(benchmark::State& state) {
     for (std::size_t j = 0; j < 4; ++j) piece.push_back(&v.volume(s[j], side_of(pattern, j)));
     benchmark::DoNotOptimize(solve_piece(piece));
   }
-  state.SetLabel(objects[state.range(0)]);
+  state.SetLabel(kObjects[state.range(0)]);
 }
 BENCHMARK(BM_PieceLp)->ArgsProduct({{0, 1}, {8, 16, 32, 64}})->Unit(benchmark::kMillisecond);
 
@@ -69,7 +69,7 @@ void BM_AllPieces(benchmark::State& state) {
       benchmark::DoNotOptimize(solve_piece(piece));
     }
   }
-  state.SetLabel(std::string(objects[state.range(0)]) + (faces == 4 ? " cell" : " link"));
+  state.SetLabel(std::string(kObjects[state.range(0)]) + (faces == 4 ? " cell" : " link"));
 }
 BENCHMARK(BM_AllPieces)->ArgsProduct({{0, 1}, {4, 5}})->Unit(benchmark::kMillisecond)->Iterations(4);
 
@@ -97,7 +97,7 @@ void BM_CertifyPieces(benchmark::State& state) {
   for (auto [m, c] : interior) state.counters["interior_m" + std::to_string(m)] = double(c) / pieces;
   for (auto [m, c] : empty) state.counters["empty_m" + std::to_string(m)] = double(c) / pieces;
   state.counters["undecided"] = double(undecided) / pieces;
-  state.SetLabel(objects[state.range(0)]);
+  state.SetLabel(kObjects[state.range(0)]);
 }
 BENCHMARK(BM_CertifyPieces)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->Iterations(1);
 

@@ -19,7 +19,7 @@ namespace {
 
 using namespace regrasp;
 
-const char* objects[] = {"cube.off",         "truncated-octahedron.off", "paper-a-14.off", "random-20.off",
+const char* kObjects[] = {"cube.off",         "truncated-octahedron.off", "paper-a-14.off", "random-20.off",
                          "paper-c-40.off",   "paper-d-42.off",           "random-42.off",  "random-80.off"};
 constexpr std::size_t kMaxCombos = 256;  // spread over the object's combos
 constexpr std::size_t kMaxLinks = 64;
@@ -40,7 +40,7 @@ const Workload& workload(int i, const Rational& mu) {
   auto it = cache.find(i);
   if (it != cache.end()) return it->second;
   Workload w;
-  w.polyhedron = read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + objects[i]);
+  w.polyhedron = read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + kObjects[i]);
   const std::vector<Combo> combos = enumerate_combos(face_normals(w.polyhedron), mu);
   const std::size_t step = std::max<std::size_t>(1, combos.size() / kMaxCombos);
   for (std::size_t c = 0; c < combos.size(); c += step)
@@ -97,13 +97,13 @@ void run(benchmark::State& state, Kind kind) {
   state.counters["pieces"] = static_cast<double>(pieces.size());
   state.counters["time_per_piece"] = benchmark::Counter(
       static_cast<double>(pieces.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-  state.SetLabel(std::string(objects[state.range(0)]) +
+  state.SetLabel(std::string(kObjects[state.range(0)]) +
                  (kind == Kind::cells ? " cells" : kind == Kind::links ? " links" : " meetings"));
 }
 
 void BM_GraphCold(benchmark::State& state) {
   const Rational mu(1, 10);
-  const Polyhedron p = read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + objects[state.range(0)]);
+  const Polyhedron p = read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + kObjects[state.range(0)]);
   const std::vector<Combo> combos = enumerate_combos(face_normals(p), mu);
   // Candidate links: pairs of combos sharing three faces, grouped by the shared triple.
   std::map<std::array<std::size_t, 3>, std::vector<std::size_t>> by_triple;
@@ -160,7 +160,7 @@ void BM_GraphCold(benchmark::State& state) {
   state.counters["candidate_links"] = static_cast<double>(links);
   state.counters["pieces"] = static_cast<double>(pieces);
   state.counters["failed"] = static_cast<double>(failed);
-  state.SetLabel(objects[state.range(0)]);
+  state.SetLabel(kObjects[state.range(0)]);
 }
 BENCHMARK(BM_GraphCold)->DenseRange(4, 6)->Unit(benchmark::kMillisecond)->Iterations(2);
 
@@ -169,9 +169,9 @@ void BM_LinkPieces(benchmark::State& state) { run(state, Kind::links); }
 // Two pieces of a cell differing in one face's side meet iff this piece (that face on both sides) is not
 // empty (SPEC §4): the builder's component count.
 void BM_MeetingPieces(benchmark::State& state) { run(state, Kind::meetings); }
-BENCHMARK(BM_CellPieces)->DenseRange(0, std::size(objects) - 1)->Unit(benchmark::kMillisecond)->MinTime(0.2);
-BENCHMARK(BM_LinkPieces)->DenseRange(0, std::size(objects) - 1)->Unit(benchmark::kMillisecond)->MinTime(0.2);
-BENCHMARK(BM_MeetingPieces)->DenseRange(0, std::size(objects) - 1)->Unit(benchmark::kMillisecond)->MinTime(0.2);
+BENCHMARK(BM_CellPieces)->DenseRange(0, std::size(kObjects) - 1)->Unit(benchmark::kMillisecond)->MinTime(0.2);
+BENCHMARK(BM_LinkPieces)->DenseRange(0, std::size(kObjects) - 1)->Unit(benchmark::kMillisecond)->MinTime(0.2);
+BENCHMARK(BM_MeetingPieces)->DenseRange(0, std::size(kObjects) - 1)->Unit(benchmark::kMillisecond)->MinTime(0.2);
 
 }  // namespace
 

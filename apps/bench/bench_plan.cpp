@@ -31,14 +31,14 @@ struct GraphCase {
   std::string label() const { return std::string(object) + (exact ? " exact" : " sampling") + " mu " + to_string(mu); }
 };
 
-const GraphCase cases[] = {{"paper-d-42.off", Rational(1, 5), false},
+const GraphCase kCases[] = {{"paper-d-42.off", Rational(1, 5), false},
                            {"random-42.off", Rational(1, 5), false},
                            {"paper-d-42.off", Rational(1, 5), true},
                            {"random-42.off", Rational(1, 10), true}};
 
-const PlanOptions objectives[] = {PlanOptions{}, PlanOptions{true, AlignBy::slide},
+const PlanOptions kObjectives[] = {PlanOptions{}, PlanOptions{true, AlignBy::slide},
                                   PlanOptions{false, AlignBy::switch_in_region}};
-const char* const objective_names[] = {"fewest moves", "fewest switchings", "align by switch"};
+const char* const kObjectiveNames[] = {"fewest moves", "fewest switchings", "align by switch"};
 
 struct Object {
   Polyhedron polyhedron;
@@ -52,7 +52,7 @@ const Object& object(std::size_t k) {
   auto [it, fresh] = cache.try_emplace(k);
   Object& o = it->second;
   if (!fresh) return o;
-  const GraphCase& c = cases[k];
+  const GraphCase& c = kCases[k];
   o.polyhedron = read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + c.object);
   std::vector<Combo> combos = enumerate_combos(face_normals(o.polyhedron), c.mu);
   o.graph = c.exact ? build_exact(o.polyhedron, c.mu, std::move(combos), ExactOptions{})
@@ -70,7 +70,7 @@ const Object& object(std::size_t k) {
       start.combo = cells[a];
       goal.combo = cells[b];
       try {
-        for (const PlanOptions& options : objectives) o.warm->plan(start, goal, options);
+        for (const PlanOptions& options : kObjectives) o.warm->plan(start, goal, options);
         o.queries.emplace_back(start, goal);
       } catch (const PlanFailure&) {
       }
@@ -79,8 +79,8 @@ const Object& object(std::size_t k) {
 }
 
 void label(benchmark::State& state, const Object& o, bool with_objective) {
-  std::string text = cases[state.range(0)].label();
-  if (with_objective) text += ", " + std::string(objective_names[state.range(1)]);
+  std::string text = kCases[state.range(0)].label();
+  if (with_objective) text += ", " + std::string(kObjectiveNames[state.range(1)]);
   state.SetLabel(text);
   std::size_t links = 0;
   for (const auto& entry : o.graph.links) links += entry.second.status == CellStatus::interior;
@@ -99,7 +99,7 @@ void roadmap_build(benchmark::State& state) {
 void query_cold(benchmark::State& state) {
   const Object& o = object(static_cast<std::size_t>(state.range(0)));
   if (o.queries.empty()) return state.SkipWithError("no reachable pair");
-  const PlanOptions& options = objectives[state.range(1)];
+  const PlanOptions& options = kObjectives[state.range(1)];
   std::size_t q = 0, moves = 0;
   std::optional<PlanRoadmap> roadmap;
   for (auto _ : state) {
@@ -117,7 +117,7 @@ void query_cold(benchmark::State& state) {
 void query_warm(benchmark::State& state) {
   const Object& o = object(static_cast<std::size_t>(state.range(0)));
   if (o.queries.empty()) return state.SkipWithError("no reachable pair");
-  const PlanOptions& options = objectives[state.range(1)];
+  const PlanOptions& options = kObjectives[state.range(1)];
   std::size_t q = 0;
   for (auto _ : state) {
     const auto& [start, goal] = o.queries[q++ % o.queries.size()];

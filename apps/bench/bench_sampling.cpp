@@ -16,7 +16,7 @@ using namespace regrasp;
 
 namespace {
 
-const char* const objects[] = {"paper-d-42.off", "random-42.off"};
+const char* const kObjects[] = {"paper-d-42.off", "random-42.off"};
 
 struct Object {
   Polyhedron polyhedron;
@@ -29,7 +29,7 @@ const Object& object(std::size_t k) {
   auto it = cache.find(k);
   if (it != cache.end()) return it->second;
   Object o;
-  o.polyhedron = read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + objects[k]);
+  o.polyhedron = read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + kObjects[k]);
   const std::vector<Vec3q> normals = face_normals(o.polyhedron);
   o.combos = enumerate_combos(normals, Rational(1, 5));
   o.region = paper_sampling_region(o.polyhedron);
@@ -38,7 +38,7 @@ const Object& object(std::size_t k) {
 
 // The whole builder (union volumes, sampling, exact decisions, matching) on 20,000 samples.
 void run_builder(benchmark::State& state, const Object& o) {
-  state.SetLabel(objects[state.range(0)]);
+  state.SetLabel(kObjects[state.range(0)]);
   std::size_t cells = 0, links = 0;
   for (auto _ : state) {
     SwitchingGraph g = build_by_sampling(o.polyhedron, Rational(1, 5), o.combos,
@@ -65,7 +65,7 @@ BENCHMARK(BM_SamplingGraphOneThread)->Arg(0)->Arg(1)->Unit(benchmark::kMilliseco
 // The hot path alone on one core: UnionVolume::contains for 20,000 sample points against every face.
 void BM_MembershipTests(benchmark::State& state) {
   const Object& o = object(static_cast<std::size_t>(state.range(0)));
-  state.SetLabel(objects[state.range(0)]);
+  state.SetLabel(kObjects[state.range(0)]);
   std::vector<UnionVolume> volumes;
   for (std::size_t f = 0; f < o.polyhedron.faces.size(); ++f) volumes.emplace_back(o.polyhedron, f, Rational(1, 5));
   Vec3d lo = convert<double>(o.region.lo, [](const Rational& q) { return q.get_d(); });

@@ -21,7 +21,7 @@ struct CombosOptions {
   std::string output;
 };
 
-const std::map<std::string, ComboMethod> combo_methods{{"range-tree", ComboMethod::range_tree},
+const std::map<std::string, ComboMethod> kComboMethods{{"range-tree", ComboMethod::range_tree},
                                                        {"brute-force", ComboMethod::brute_force}};
 
 // Says why nothing was found: the normals never span, or mu is too large for this object.
@@ -54,7 +54,7 @@ void run_combos(const CombosOptions& options) {
   g.object = describe_object(options.object.path, p);
   g.mu = mu;
   g.method.name = "combos";
-  for (const auto& [name, m] : combo_methods)
+  for (const auto& [name, m] : kComboMethods)
     if (m == options.method) g.method.parameters["enumerator"] = name;
   g.combos = std::move(combos);
   g.timing["combos"] = seconds;
@@ -69,7 +69,7 @@ void add_combos_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand("combos", "Enumerate the combos: four faces whose normals theta-span R^3");
   add_object_options(*command, options->object);
   add_mu_option(*command, options->mu);
-  add_choice_option(*command, "--method", options->method, combo_methods, "Enumerator", "range-tree");
+  add_choice_option(*command, "--method", options->method, kComboMethods, "Enumerator", "range-tree");
   command->add_option("-o,--output", options->output, "Write the combos as JSON to this file ('-' for stdout)");
   command->callback([options] { run_combos(*options); });
 }

@@ -97,9 +97,9 @@ SwitchingGraph run_exact(GraphInput input) {
 // The methods by name; a new method adds its entry here and its options in add_graph_command.
 using MethodRunner = SwitchingGraph (*)(GraphInput);
 const std::map<std::string, MethodRunner>& methods() {
-  static const std::map<std::string, MethodRunner> table = {
+  static const std::map<std::string, MethodRunner> kMethods = {
       {"exact", run_exact}, {"faceted", run_faceted}, {"sampling", run_sampling}};
-  return table;
+  return kMethods;
 }
 
 void run_graph(const GraphOptions& options) {

@@ -34,7 +34,7 @@ struct PlanCommandOptions {
   AlignBy align_by = AlignBy::slide;
 };
 
-const std::map<std::string, AlignBy> align_by_names{{"slide", AlignBy::slide}, {"switch", AlignBy::switch_in_region}};
+const std::map<std::string, AlignBy> kAlignByNames{{"slide", AlignBy::slide}, {"switch", AlignBy::switch_in_region}};
 
 SwitchingGraph graph_for(const PlanCommandOptions& o, const Polyhedron& polyhedron, const Rational& mu) {
   const ObjectInfo object = describe_object(o.object.path, polyhedron);
@@ -89,7 +89,7 @@ void add_plan_command(CLI::App& app) {
   command->add_option("--goal", options->goal, "Goal: a combo 'a,b,c,d' or four contacts")->required();
   command->add_flag("--fewest-switchings", options->fewest_switchings,
                     "Fewest switchings first, then fewest moves (default: fewest moves)");
-  add_choice_option(*command, "--align-by", options->align_by, align_by_names,
+  add_choice_option(*command, "--align-by", options->align_by, kAlignByNames,
                     "How a finger moves within its independent contact region while x0 is held: slide, or switch "
                     "(place the free finger at the new point, then lift the finger: two moves)",
                     "slide");

@@ -106,11 +106,11 @@ CheckedAlgebraicPoint checked_point(const AlgebraicPointData& data, const std::s
   const auto coordinate = [&](std::size_t k) { return AlgebraicValue(c, IntegerPolynomial(data.numerators[k]), 1, 1); };
   p.x = {coordinate(0), coordinate(1), coordinate(2)};
   // The decimals are for people, but the file claims them: each within 10^-30 of its coordinate.
-  static const Rational tolerance(Integer(1), Integer("1" + std::string(30, '0')));
+  static const Rational kTolerance(Integer(1), Integer("1" + std::string(30, '0')));
   const std::array<const AlgebraicValue*, 3> xs{&p.x.x, &p.x.y, &p.x.z};
   for (std::size_t k = 0; k < 3; ++k) {
     const Rational d = *parse_rational(data.decimals[k]);  // the reader checked the text
-    if (sign_of(*xs[k] - AlgebraicValue(d + tolerance)) > 0 || sign_of(*xs[k] - AlgebraicValue(d - tolerance)) < 0)
+    if (sign_of(*xs[k] - AlgebraicValue(d + kTolerance)) > 0 || sign_of(*xs[k] - AlgebraicValue(d - kTolerance)) < 0)
       fail(what + ": decimals[" + std::to_string(k) + "] " + data.decimals[k] +
            " is not within 1e-30 of the coordinate");
   }

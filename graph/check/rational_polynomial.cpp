@@ -126,8 +126,8 @@ long bit_length(const Integer& x) { return x == 0 ? 0 : static_cast<long>(mpz_si
 
 // Bisections a sign may spend on its interval bound before the exact route decides it (each halves the
 // interval; the refinement is kept for later signs), and the largest extra precision of a bound.
-constexpr long bisection_budget = 256;
-constexpr long largest_extra_bits = 1024;
+constexpr long kBisectionBudget = 256;
+constexpr long kLargestExtraBits = 1024;
 
 }  // namespace
 
@@ -198,8 +198,8 @@ int IsolatedRoot::sign(const IntegerPolynomial& p) {
       if (pseudo_remainder(p, m_integer_).is_zero()) return 0;
       divisible_tested = true;
     }
-    if (bisections_ >= bisection_budget || extra >= largest_extra_bits) break;
-    for (int i = 0; i < 32 && !exact_ && bisections_ < bisection_budget; ++i) bisect();
+    if (bisections_ >= kBisectionBudget || extra >= kLargestExtraBits) break;
+    for (int i = 0; i < 32 && !exact_ && bisections_ < kBisectionBudget; ++i) bisect();
     if (exact_) return sign_at(p, *exact_);
   }
   // A zero of p at α on a factor of a reducible m, or p(α) too small for the budget.

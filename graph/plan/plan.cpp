@@ -31,7 +31,7 @@ std::size_t count_moves(const Plan& plan, MoveKind kind) {
 }
 
 std::optional<std::size_t> other_finger_on(const HandState& state, std::size_t face, std::size_t finger) {
-  for (std::size_t f = 0; f < hand_fingers; ++f)
+  for (std::size_t f = 0; f < kHandFingers; ++f)
     if (f != finger && state.fingers[f] && state.fingers[f]->face == face) return f;
   return std::nullopt;
 }

@@ -15,7 +15,7 @@
 
 namespace regrasp {
 
-inline constexpr std::size_t hand_fingers = 5;
+inline constexpr std::size_t kHandFingers = 5;
 
 struct FingerContact {
   std::size_t face = 0;
@@ -26,7 +26,7 @@ struct FingerContact {
 // fingers[k]: finger k (0-based here, 1-based in the file and the text), free when empty. in_use: the four
 // fingers of the grasp that Proposition 1 holds for at x0 (a fifth finger may touch during a switch).
 struct HandState {
-  std::array<std::optional<FingerContact>, hand_fingers> fingers;
+  std::array<std::optional<FingerContact>, kHandFingers> fingers;
   std::array<std::size_t, 4> in_use{};
   Vec3q x0;
   friend bool operator==(const HandState&, const HandState&) = default;

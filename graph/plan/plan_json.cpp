@@ -62,8 +62,8 @@ struct PlanReader : JsonReader {
   HandState state(const json& j, const std::string& where) const {
     HandState s;
     const json& fingers = member(j, "fingers", where);
-    if (!fingers.is_array() || fingers.size() != hand_fingers) fail(where + ".fingers", "expected 5 fingers");
-    for (std::size_t k = 0; k < hand_fingers; ++k) {
+    if (!fingers.is_array() || fingers.size() != kHandFingers) fail(where + ".fingers", "expected 5 fingers");
+    for (std::size_t k = 0; k < kHandFingers; ++k) {
       const std::string w = where + ".fingers[" + std::to_string(k) + "]";
       if (fingers[k].is_null()) continue;
       s.fingers[k] = FingerContact{face(member(fingers[k], "face", w), w + ".face"), point(member(fingers[k], "point", w), w + ".point")};
@@ -71,7 +71,7 @@ struct PlanReader : JsonReader {
     const json& in_use = member(j, "in_use", where);
     if (!in_use.is_array() || in_use.size() != 4) fail(where + ".in_use", "expected four finger numbers");
     for (std::size_t k = 0; k < 4; ++k)
-      s.in_use[k] = count_in(in_use[k], where + ".in_use[" + std::to_string(k) + "]", 1, hand_fingers) - 1;
+      s.in_use[k] = count_in(in_use[k], where + ".in_use[" + std::to_string(k) + "]", 1, kHandFingers) - 1;
     s.x0 = point(member(j, "x0", where), where + ".x0");
     return s;
   }
@@ -83,7 +83,7 @@ struct PlanReader : JsonReader {
     else if (kind == "lift") m.kind = MoveKind::lift;
     else if (kind == "slide") m.kind = MoveKind::slide;
     else fail(where + ".kind", "expected place, lift or slide");
-    m.finger = count_in(member(j, "finger", where), where + ".finger", 1, hand_fingers) - 1;
+    m.finger = count_in(member(j, "finger", where), where + ".finger", 1, kHandFingers) - 1;
     m.face = face(member(j, "face", where), where + ".face");
     m.from = optional_point(j, "from", where);
     m.to = optional_point(j, "to", where);
@@ -96,7 +96,7 @@ struct PlanReader : JsonReader {
 
 void write_plan(std::ostream& out, const Plan& plan) {
   json doc;
-  doc["format"] = plan_format;
+  doc["format"] = kPlanFormat;
   doc["object"] = {{"path", plan.object.path}, {"faces", plan.object.faces}, {"hash", plan.object.hash}};
   doc["mu"] = to_string(plan.mu);
   doc["graph_method"] = plan.graph_method;
@@ -126,7 +126,7 @@ void write_plan_text(std::ostream& out, const Plan& plan) {
   for (std::size_t k = 0; k < plan.states.size(); ++k) {
     const HandState& s = plan.states[k];
     out << "state " << k << "  x0 " << text(s.x0) << '\n';
-    for (std::size_t f = 0; f < hand_fingers; ++f) {
+    for (std::size_t f = 0; f < kHandFingers; ++f) {
       out << "  finger " << f + 1 << ": ";
       if (!s.fingers[f]) out << "free";
       else out << "F" << s.fingers[f]->face << " at " << text(s.fingers[f]->point);
@@ -150,8 +150,8 @@ void write_plan_text(std::ostream& out, const Plan& plan) {
 Plan read_plan(std::istream& in, const std::string& source) {
   PlanReader r(source);
   const json doc = r.parse(in);
-  if (!doc.is_object() || !doc.contains("format") || doc["format"] != plan_format)
-    r.fail("format", std::string("expected \"") + plan_format + "\"");
+  if (!doc.is_object() || !doc.contains("format") || doc["format"] != kPlanFormat)
+    r.fail("format", std::string("expected \"") + kPlanFormat + "\"");
   Plan plan;
   const json& object = r.member(doc, "object", "object");
   const json& faces = r.member(object, "faces", "object");

@@ -9,7 +9,7 @@
 
 namespace regrasp {
 
-inline constexpr const char* plan_format = "regrasp-plan/1";
+inline constexpr const char* kPlanFormat = "regrasp-plan/1";
 
 void write_plan(std::ostream& out, const Plan& plan);
 // One line per state and move: "state 3  x0 (..)  1:F4 (..) ..." and "move 3: slide finger 2 on F7 ...".

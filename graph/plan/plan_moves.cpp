@@ -89,7 +89,7 @@ void HandRecorder::start(const std::array<FingerContact, 4>& contacts, const Vec
 
 std::size_t HandRecorder::finger_on(std::size_t face) const {
   const HandState& s = current();
-  for (std::size_t f = 0; f < hand_fingers; ++f)
+  for (std::size_t f = 0; f < kHandFingers; ++f)
     if (s.fingers[f] && s.fingers[f]->face == face) return f;
   throw std::logic_error("HandRecorder: no finger on face " + std::to_string(face));
 }

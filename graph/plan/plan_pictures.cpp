@@ -27,7 +27,7 @@ V3 unit(V3 a) {
   return {a.x / n, a.y / n, a.z / n};
 }
 
-const char* finger_colour[hand_fingers] = {"#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e"};
+const char* kFingerColour[kHandFingers] = {"#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e"};
 constexpr double kSize = 640, kMargin = 50, kPanel = 150;
 
 // A fixed oblique view (from +x, -y, +z) with the picture fitted to every point of the plan.
@@ -107,18 +107,18 @@ void write_state_svg(std::ostream& out, const Polyhedron& polyhedron, const Plan
     std::snprintf(buffer, sizeof buffer,
                   "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"%s\" stroke-width=\"1.6\" "
                   "stroke-dasharray=\"6,3\"/>\n",
-                  c.x, c.y, x0.x, x0.y, finger_colour[f]);
+                  c.x, c.y, x0.x, x0.y, kFingerColour[f]);
     out << buffer;
   }
-  for (std::size_t f = 0; f < hand_fingers; ++f) {
+  for (std::size_t f = 0; f < kHandFingers; ++f) {
     if (!s.fingers[f]) continue;
     const bool seen = view.visible(polyhedron.faces[s.fingers[f]->face]);
     const P2 c = view(s.fingers[f]->point);
     std::snprintf(buffer, sizeof buffer,
                   "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"8\" fill=\"%s\" stroke=\"%s\" stroke-width=\"2\"%s/>\n"
                   "<text x=\"%.2f\" y=\"%.2f\" font-size=\"15\" font-weight=\"bold\" fill=\"%s\">%zu</text>\n",
-                  c.x, c.y, seen ? finger_colour[f] : "white", finger_colour[f],
-                  seen ? "" : " stroke-dasharray=\"3,2\"", c.x + 10, c.y - 9, finger_colour[f], f + 1);
+                  c.x, c.y, seen ? kFingerColour[f] : "white", kFingerColour[f],
+                  seen ? "" : " stroke-dasharray=\"3,2\"", c.x + 10, c.y - 9, kFingerColour[f], f + 1);
     out << buffer;
   }
   std::snprintf(buffer, sizeof buffer,
@@ -131,18 +131,18 @@ void write_state_svg(std::ostream& out, const Polyhedron& polyhedron, const Plan
   out << "<line x1=\"" << kSize << "\" y1=\"10\" x2=\"" << kSize << "\" y2=\"" << kSize - 10
       << "\" stroke=\"#999\"/>\n<text x=\"" << px << "\" y=\"30\" font-size=\"14\">free finger</text>\n";
   double y = 60;
-  for (std::size_t f = 0; f < hand_fingers; ++f) {
+  for (std::size_t f = 0; f < kHandFingers; ++f) {
     if (s.fingers[f]) continue;
     std::snprintf(buffer, sizeof buffer,
                   "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"8\" fill=\"none\" stroke=\"%s\" stroke-width=\"2\"/>\n"
                   "<text x=\"%.1f\" y=\"%.1f\" font-size=\"15\" font-weight=\"bold\" fill=\"%s\">%zu</text>\n",
-                  px + 15, y, finger_colour[f], px + 30, y + 5, finger_colour[f], f + 1);
+                  px + 15, y, kFingerColour[f], px + 30, y + 5, kFingerColour[f], f + 1);
     out << buffer;
     y += 30;
   }
   y = std::max(y, 100.0);
-  for (std::size_t f = 0; f < hand_fingers; ++f) {
-    out << "<text x=\"" << px << "\" y=\"" << y << "\" font-size=\"12\" fill=\"" << finger_colour[f] << "\">" << f + 1
+  for (std::size_t f = 0; f < kHandFingers; ++f) {
+    out << "<text x=\"" << px << "\" y=\"" << y << "\" font-size=\"12\" fill=\"" << kFingerColour[f] << "\">" << f + 1
         << ": " << (s.fingers[f] ? "F" + std::to_string(s.fingers[f]->face) : std::string("free"))
         << (s.fingers[f] && std::find(s.in_use.begin(), s.in_use.end(), f) == s.in_use.end() ? ", not in grasp" : "")
         << "</text>\n";

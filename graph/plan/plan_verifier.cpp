@@ -210,7 +210,7 @@ class Verifier {
     StateVerdict v;
     const std::string where = "state " + std::to_string(k);
     v.proposition1 = proposition1(s, s.x0, where, &v.region_margin);
-    for (std::size_t f = 0; f < hand_fingers; ++f)
+    for (std::size_t f = 0; f < kHandFingers; ++f)
       if (s.fingers[f] && !on_face(poly_, *s.fingers[f]))
         v.proposition1 = false, error(where, finger_name(f) + " on " + face_name(*s.fingers[f]) + ": contact not on its face");
     if (!v.proposition1) return v;
@@ -253,7 +253,7 @@ class Verifier {
     const Move& m = plan_.moves[k];
     const std::string where = "move " + std::to_string(k) + " (" + to_string(m.kind) + " " + finger_name(m.finger) + ")";
     std::vector<std::size_t> changed;
-    for (std::size_t f = 0; f < hand_fingers; ++f)
+    for (std::size_t f = 0; f < kHandFingers; ++f)
       if (!(a.fingers[f] == b.fingers[f])) changed.push_back(f);
     if (changed.size() != 1) {
       std::string list;

@@ -44,8 +44,8 @@ std::string csv_field(const std::string& text) {
 }
 
 const std::string& cell(const std::vector<std::string>& row, std::size_t c) {
-  static const std::string none;
-  return c < row.size() ? row[c] : none;
+  static const std::string kNone;
+  return c < row.size() ? row[c] : kNone;
 }
 
 }  // namespace
