@@ -1,6 +1,6 @@
 // The exact graph (build_exact) per bundled object on one thread: time per stage (cells with components,
-// links) and the share of decisions settled by each path, as counters. Issue 4's targets: random-42 at
-// mu = 1/10 in < 0.5 s, random-80 (about 900,000 candidate links) in < 30 s. Figures: papers/exact-graph.md.
+// links) and the share of decisions settled by each path, as counters. The targets of papers/exact-graph.md
+// §6: random-42 at mu = 1/10 in < 0.5 s, random-80 (about 900,000 candidate links) in < 30 s.
 #include "core/combos.h"
 #include "core/read_polyhedron.h"
 #include "graph/exact_builder.h"

@@ -1,4 +1,4 @@
-// Plan query time with the switching graph already built (issue 6 target: < 0.1 s on the 42-face object,
+// Plan query time with the switching graph already built (target, papers/plans.md §7: < 0.1 s on the 42-face object,
 // the paper's figure). Per graph: the roadmap build (PlanRoadmap, what `regrasp plan` does after reading the
 // graph), a query on a fresh roadmap (cold: build excluded, alignment costs computed as the search needs
 // them) and a query on the roadmap that has planned every query once (warm: costs cached), for each objective: fewest

@@ -1,4 +1,4 @@
-// Point-in-union-volume throughput (issue 3, item 4: >= 2e7 tests per second per core): the filtered
+// Point-in-union-volume throughput (papers/sampling.md's target: >= 2e7 tests per second per core): the filtered
 // contains(Vec3d) over every face of a 42-face object, the exact locate alone, and the filter's share.
 //
 // Objects: a bipyramid over a 21-gon (42 triangles), a 40-gon prism (40 quadrilaterals, two 40-gons)

@@ -1,4 +1,4 @@
-// `regrasp study OBJECT... --mu 1/5 -o DIR`: the correctness study of issue 5 — faceted inner and outer
+// `regrasp study OBJECT... --mu 1/5 -o DIR`: the correctness study (papers/comparison.md) — faceted inner and outer
 // graphs for several m and sampling graphs for several sizes × seeds on every object, compared with each
 // object's reference — written as DIR/index.html (tables, SVG plots), DIR/runs.csv and DIR/*.svg.
 #include "apps/regrasp/cli_common.h"

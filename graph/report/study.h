@@ -1,4 +1,4 @@
-// The correctness study of issue 5 (SPEC §4) on a set of objects: faceted inner and outer graphs for
+// The correctness study (SPEC §4, papers/comparison.md) on a set of objects: faceted inner and outer graphs for
 // several m and sampling graphs for several sizes × seeds, each compared with the object's reference graph
 // (graph_comparison.h) — the exact graph (graph/exact_builder.h), the ground truth the paper did not have.
 //
