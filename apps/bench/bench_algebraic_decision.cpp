@@ -2,6 +2,7 @@
 // first combos of small bundled objects at mu = 1/5: CPU time per piece, with the share of interior /
 // touching / empty pieces as counters. (Cell geometry: bench_cell_geometry.)
 #include "core/combos.h"
+#include "core/piece.h"
 #include "core/read_polyhedron.h"
 #include "quadric/decision/algebraic_decision.h"
 
@@ -14,10 +15,10 @@ namespace {
 
 using namespace regrasp;
 
-const char* objects[] = {"paper-a-14.off", "truncated-octahedron.off", "random-20.off"};
+const char* kObjects[] = {"paper-a-14.off", "truncated-octahedron.off", "random-20.off"};
 constexpr std::size_t kCombos = 2;
 
-Polyhedron object(int i) { return read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + objects[i]); }
+Polyhedron object(int i) { return read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + kObjects[i]); }
 
 void BM_AlgebraicPiece(benchmark::State& state) {
   const Rational mu(1, 5);
@@ -26,9 +27,7 @@ void BM_AlgebraicPiece(benchmark::State& state) {
   std::vector<std::vector<PieceFace>> pieces;
   for (std::size_t c = 0; c < combos.size() && c < kCombos; ++c)
     for (int s = 0; s < 16; ++s) {
-      std::vector<PieceFace> piece;
-      for (int k = 0; k < 4; ++k) piece.push_back({combos[c][k], (s >> k) & 1 ? Side::below : Side::above});
-      pieces.push_back(std::move(piece));
+      pieces.push_back(piece_of(combos[c], static_cast<PiecePattern>(s)));
     }
   if (pieces.empty()) {
     state.SkipWithError("no combos");
@@ -45,7 +44,7 @@ void BM_AlgebraicPiece(benchmark::State& state) {
   state.counters["s_per_piece"] = benchmark::Counter(static_cast<double>(pieces.size()),
                                                      benchmark::Counter::kIsIterationInvariantRate |
                                                          benchmark::Counter::kInvert);
-  state.SetLabel(objects[state.range(0)]);
+  state.SetLabel(kObjects[state.range(0)]);
 }
 BENCHMARK(BM_AlgebraicPiece)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Iterations(1);
 

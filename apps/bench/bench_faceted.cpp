@@ -1,6 +1,7 @@
 // Faceted method costs on the 42-face objects (mu = 1/10): one piece LP (4 faces) at m = 8..64, a cell (its
 // 16 pieces, early exit) and a link (32 pieces); and the share of TRUE pieces the certificate fast path
 // settles with inner/outer pyramids at each m (reported as counters: settled_interior/empty per level).
+#include "core/piece.h"
 #include "core/read_polyhedron.h"
 #include "core/union_volume.h"
 #include "quadric/certificate_search.h"
@@ -17,12 +18,12 @@ namespace {
 
 using namespace regrasp;
 
-const char* objects[] = {"paper-d-42.off", "random-42.off"};
+const char* kObjects[] = {"paper-d-42.off", "random-42.off"};
 
 const Polyhedron& object(int i) {
   static const std::vector<Polyhedron> all = [] {
     std::vector<Polyhedron> v;
-    for (const char* name : objects) v.push_back(read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + name));
+    for (const char* name : kObjects) v.push_back(read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + name));
     return v;
   }();
   return all[i];
@@ -45,10 +46,10 @@ void BM_PieceLp(benchmark::State& state) {
     const auto& s = sets[k % sets.size()];
     const unsigned pattern = static_cast<unsigned>(k++ % 16);
     std::vector<const FacetedVolume*> piece;
-    for (std::size_t j = 0; j < 4; ++j) piece.push_back(&v.volume(s[j], (pattern >> j) & 1u ? Side::below : Side::above));
+    for (std::size_t j = 0; j < 4; ++j) piece.push_back(&v.volume(s[j], side_of(pattern, j)));
     benchmark::DoNotOptimize(solve_piece(piece));
   }
-  state.SetLabel(objects[state.range(0)]);
+  state.SetLabel(kObjects[state.range(0)]);
 }
 BENCHMARK(BM_PieceLp)->ArgsProduct({{0, 1}, {8, 16, 32, 64}})->Unit(benchmark::kMillisecond);
 
@@ -64,11 +65,11 @@ void BM_AllPieces(benchmark::State& state) {
     for (unsigned pattern = 0; pattern < (1u << faces); ++pattern) {
       std::vector<const FacetedVolume*> piece;
       for (std::size_t j = 0; j < faces; ++j)
-        piece.push_back(&v.volume(s[j], (pattern >> j) & 1u ? Side::below : Side::above));
+        piece.push_back(&v.volume(s[j], side_of(pattern, j)));
       benchmark::DoNotOptimize(solve_piece(piece));
     }
   }
-  state.SetLabel(std::string(objects[state.range(0)]) + (faces == 4 ? " cell" : " link"));
+  state.SetLabel(std::string(kObjects[state.range(0)]) + (faces == 4 ? " cell" : " link"));
 }
 BENCHMARK(BM_AllPieces)->ArgsProduct({{0, 1}, {4, 5}})->Unit(benchmark::kMillisecond)->Iterations(4);
 
@@ -86,7 +87,7 @@ void BM_CertifyPieces(benchmark::State& state) {
     for (const auto& s : sets)
       for (unsigned pattern = 0; pattern < 16; ++pattern) {
         std::vector<PieceFace> piece;
-        for (std::size_t j = 0; j < 4; ++j) piece.push_back({s[j], (pattern >> j) & 1u ? Side::below : Side::above});
+        for (std::size_t j = 0; j < 4; ++j) piece.push_back({s[j], side_of(pattern, j)});
         const PieceVerdict v = certify_piece(p, mu, u, ladder, piece);
         ++pieces;
         if (v.kind == PieceVerdict::Kind::interior) ++interior[v.facets];
@@ -96,7 +97,7 @@ void BM_CertifyPieces(benchmark::State& state) {
   for (auto [m, c] : interior) state.counters["interior_m" + std::to_string(m)] = double(c) / pieces;
   for (auto [m, c] : empty) state.counters["empty_m" + std::to_string(m)] = double(c) / pieces;
   state.counters["undecided"] = double(undecided) / pieces;
-  state.SetLabel(objects[state.range(0)]);
+  state.SetLabel(kObjects[state.range(0)]);
 }
 BENCHMARK(BM_CertifyPieces)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->Iterations(1);
 

@@ -4,6 +4,7 @@
 // decider deciding every piece of every combo and, as a builder would, every link piece whose two
 // four-face sub-pieces are non-empty (the whole graph's piece work from a cold start).
 #include "core/combos.h"
+#include "core/piece.h"
 #include "core/read_polyhedron.h"
 #include "quadric/decision/piece_decision.h"
 
@@ -18,7 +19,7 @@ namespace {
 
 using namespace regrasp;
 
-const char* objects[] = {"cube.off",         "truncated-octahedron.off", "paper-a-14.off", "random-20.off",
+const char* kObjects[] = {"cube.off",         "truncated-octahedron.off", "paper-a-14.off", "random-20.off",
                          "paper-c-40.off",   "paper-d-42.off",           "random-42.off",  "random-80.off"};
 constexpr std::size_t kMaxCombos = 256;  // spread over the object's combos
 constexpr std::size_t kMaxLinks = 64;
@@ -30,7 +31,7 @@ struct Workload {
 
 std::vector<PieceFace> pattern_piece(const std::vector<std::size_t>& faces, unsigned pattern) {
   std::vector<PieceFace> piece;
-  for (std::size_t k = 0; k < faces.size(); ++k) piece.push_back({faces[k], (pattern >> k) & 1 ? Side::below : Side::above});
+  for (std::size_t k = 0; k < faces.size(); ++k) piece.push_back({faces[k], side_of(pattern, k)});
   return piece;
 }
 
@@ -39,7 +40,7 @@ const Workload& workload(int i, const Rational& mu) {
   auto it = cache.find(i);
   if (it != cache.end()) return it->second;
   Workload w;
-  w.polyhedron = read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + objects[i]);
+  w.polyhedron = read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + kObjects[i]);
   const std::vector<Combo> combos = enumerate_combos(face_normals(w.polyhedron), mu);
   const std::size_t step = std::max<std::size_t>(1, combos.size() / kMaxCombos);
   for (std::size_t c = 0; c < combos.size(); c += step)
@@ -47,7 +48,7 @@ const Workload& workload(int i, const Rational& mu) {
       w.cell_pieces.push_back(pattern_piece({combos[c].begin(), combos[c].end()}, s));
       // Where two pieces of the cell differing in face k's side meet: face k on both sides.
       for (std::size_t k = 0; k < 4; ++k)
-        if (!((s >> k) & 1)) {
+        if (side_of(s, k) == Side::above) {
           std::vector<PieceFace> meet = w.cell_pieces.back();
           meet.push_back({combos[c][k], Side::below});
           w.meeting_pieces.push_back(std::move(meet));
@@ -96,13 +97,13 @@ void run(benchmark::State& state, Kind kind) {
   state.counters["pieces"] = static_cast<double>(pieces.size());
   state.counters["time_per_piece"] = benchmark::Counter(
       static_cast<double>(pieces.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-  state.SetLabel(std::string(objects[state.range(0)]) +
+  state.SetLabel(std::string(kObjects[state.range(0)]) +
                  (kind == Kind::cells ? " cells" : kind == Kind::links ? " links" : " meetings"));
 }
 
 void BM_GraphCold(benchmark::State& state) {
   const Rational mu(1, 10);
-  const Polyhedron p = read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + objects[state.range(0)]);
+  const Polyhedron p = read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + kObjects[state.range(0)]);
   const std::vector<Combo> combos = enumerate_combos(face_normals(p), mu);
   // Candidate links: pairs of combos sharing three faces, grouped by the shared triple.
   std::map<std::array<std::size_t, 3>, std::vector<std::size_t>> by_triple;
@@ -159,7 +160,7 @@ void BM_GraphCold(benchmark::State& state) {
   state.counters["candidate_links"] = static_cast<double>(links);
   state.counters["pieces"] = static_cast<double>(pieces);
   state.counters["failed"] = static_cast<double>(failed);
-  state.SetLabel(objects[state.range(0)]);
+  state.SetLabel(kObjects[state.range(0)]);
 }
 BENCHMARK(BM_GraphCold)->DenseRange(4, 6)->Unit(benchmark::kMillisecond)->Iterations(2);
 
@@ -168,9 +169,9 @@ void BM_LinkPieces(benchmark::State& state) { run(state, Kind::links); }
 // Two pieces of a cell differing in one face's side meet iff this piece (that face on both sides) is not
 // empty (SPEC §4): the builder's component count.
 void BM_MeetingPieces(benchmark::State& state) { run(state, Kind::meetings); }
-BENCHMARK(BM_CellPieces)->DenseRange(0, std::size(objects) - 1)->Unit(benchmark::kMillisecond)->MinTime(0.2);
-BENCHMARK(BM_LinkPieces)->DenseRange(0, std::size(objects) - 1)->Unit(benchmark::kMillisecond)->MinTime(0.2);
-BENCHMARK(BM_MeetingPieces)->DenseRange(0, std::size(objects) - 1)->Unit(benchmark::kMillisecond)->MinTime(0.2);
+BENCHMARK(BM_CellPieces)->DenseRange(0, std::size(kObjects) - 1)->Unit(benchmark::kMillisecond)->MinTime(0.2);
+BENCHMARK(BM_LinkPieces)->DenseRange(0, std::size(kObjects) - 1)->Unit(benchmark::kMillisecond)->MinTime(0.2);
+BENCHMARK(BM_MeetingPieces)->DenseRange(0, std::size(kObjects) - 1)->Unit(benchmark::kMillisecond)->MinTime(0.2);
 
 }  // namespace
 

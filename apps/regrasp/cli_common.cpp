@@ -30,6 +30,14 @@ void add_mu_option(CLI::App& command, std::string& text) {
       ->capture_default_str();
 }
 
+void add_threads_option(CLI::App& command, unsigned& threads, const std::string& help) {
+  command.add_option("--threads", threads, help)->check(CLI::Range(0u, 4096u))->capture_default_str();
+}
+
+ThreadLimit::ThreadLimit(unsigned threads) {
+  if (threads > 0) control_.emplace(tbb::global_control::max_allowed_parallelism, threads);
+}
+
 Rational parse_mu(const std::string& text) {
   std::optional<Rational> mu = parse_rational(text);
   if (!mu) throw InputError("--mu: '" + text + "' is not a number (write an exact rational such as 1/5 or 0.2)");
@@ -49,7 +57,7 @@ void write_output_file(const std::string& path, const std::function<void(std::os
   temp += ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(temp, std::ios::binary);
-    if (!out) throw InputError(path + ": cannot write output file");
+    if (!out) throw OutputError(path + ": cannot write output file");
     try {
       write(out);
     } catch (...) {
@@ -60,14 +68,14 @@ void write_output_file(const std::string& path, const std::function<void(std::os
     out.close();
     if (!out) {
       fs::remove(temp);
-      throw InputError(path + ": write failed");
+      throw OutputError(path + ": write failed");
     }
   }
   std::error_code ec;
   fs::rename(temp, target, ec);
   if (ec) {
     fs::remove(temp);
-    throw InputError(path + ": cannot write output file (" + ec.message() + ")");
+    throw OutputError(path + ": cannot write output file (" + ec.message() + ")");
   }
 }
 

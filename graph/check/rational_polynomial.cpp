@@ -1,5 +1,6 @@
 #include "graph/check/rational_polynomial.h"
 
+#include "core/precondition.h"
 #include "graph/check/dyadic_interval.h"
 
 #include <algorithm>
@@ -125,13 +126,15 @@ long bit_length(const Integer& x) { return x == 0 ? 0 : static_cast<long>(mpz_si
 
 // Bisections a sign may spend on its interval bound before the exact route decides it (each halves the
 // interval; the refinement is kept for later signs), and the largest extra precision of a bound.
-constexpr long bisection_budget = 256;
-constexpr long largest_extra_bits = 1024;
+constexpr long kBisectionBudget = 256;
+constexpr long kLargestExtraBits = 1024;
 
 }  // namespace
 
 std::size_t count_real_roots(const std::vector<RationalPolynomial>& sturm, const Rational& a, const Rational& b) {
   if (sturm.empty()) throw std::invalid_argument("Sturm sequence of the zero polynomial");
+  // Only a < b is checked: every caller has just computed the signs of sturm[0] at a and b.
+  REGRASP_PRECONDITION(a < b, "an open interval (a, b)");
   return sign_changes(sturm, a) - sign_changes(sturm, b);
 }
 
@@ -195,8 +198,8 @@ int IsolatedRoot::sign(const IntegerPolynomial& p) {
       if (pseudo_remainder(p, m_integer_).is_zero()) return 0;
       divisible_tested = true;
     }
-    if (bisections_ >= bisection_budget || extra >= largest_extra_bits) break;
-    for (int i = 0; i < 32 && !exact_ && bisections_ < bisection_budget; ++i) bisect();
+    if (bisections_ >= kBisectionBudget || extra >= kLargestExtraBits) break;
+    for (int i = 0; i < 32 && !exact_ && bisections_ < kBisectionBudget; ++i) bisect();
     if (exact_) return sign_at(p, *exact_);
   }
   // A zero of p at α on a factor of a reducible m, or p(α) too small for the budget.

@@ -1,5 +1,7 @@
 #include "graph/plan/plan.h"
 
+#include "core/precondition.h"
+
 #include <algorithm>
 
 namespace regrasp {
@@ -15,7 +17,10 @@ const char* to_string(MoveKind kind) {
 
 Combo grasp_faces(const HandState& state) {
   Combo faces{};
-  for (std::size_t k = 0; k < 4; ++k) faces[k] = state.fingers[state.in_use[k]]->face;
+  for (std::size_t k = 0; k < 4; ++k) {
+    REGRASP_PRECONDITION(state.fingers[state.in_use[k]].has_value(), "the fingers of the grasp touch");
+    faces[k] = state.fingers[state.in_use[k]]->face;
+  }
   std::sort(faces.begin(), faces.end());
   return faces;
 }
@@ -26,7 +31,7 @@ std::size_t count_moves(const Plan& plan, MoveKind kind) {
 }
 
 std::optional<std::size_t> other_finger_on(const HandState& state, std::size_t face, std::size_t finger) {
-  for (std::size_t f = 0; f < hand_fingers; ++f)
+  for (std::size_t f = 0; f < kHandFingers; ++f)
     if (f != finger && state.fingers[f] && state.fingers[f]->face == face) return f;
   return std::nullopt;
 }
