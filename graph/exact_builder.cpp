@@ -6,7 +6,8 @@
 #include "core/stopwatch.h"
 #include "core/union_volume.h"
 #include "quadric/certificates/pair_certificate.h"
-#include "quadric/decision/algebraic_decision.h"
+#include "quadric/decision/cell_geometry.h"
+#include "quadric/decision/piece_decision.h"
 
 #include <tbb/parallel_for.h>
 
@@ -342,11 +343,11 @@ SwitchingGraph build_exact(const Polyhedron& polyhedron, const Rational& mu, std
 
   if (options.geometry) {
     start.restart();
-    const AlgebraicPieceDecider algebraic(polyhedron, mu);
+    const FocusCellGeometry cell_geometry(polyhedron, mu);
     std::vector<std::optional<CellGeometry>> geometry(combos.size());
     Progress progress("exact geometry", combos.size(), !options.progress);
     tbb::parallel_for(std::size_t{0}, combos.size(), [&](std::size_t i) {
-      if (cells[i].status != PieceStatus::empty) geometry[i] = algebraic.focus_cell_geometry(combos[i], cells[i].pieces);
+      if (cells[i].status != PieceStatus::empty) geometry[i] = cell_geometry.geometry(combos[i], cells[i].pieces);
       progress.advance(1);
     });
     for (std::size_t i = 0; i < combos.size(); ++i) g.cells[combos[i]].geometry = std::move(geometry[i]);

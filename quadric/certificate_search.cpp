@@ -1,6 +1,7 @@
 // Inner point, outer dual certificate, exact verification, refinement of the facet count.
 #include "quadric/certificate_search.h"
 
+#include "quadric/certificates/dual_certificate.h"
 #include "quadric/faceted/piece_lp.h"
 
 namespace regrasp {
@@ -19,18 +20,6 @@ FacetedLadder::FacetedLadder(const Polyhedron& polyhedron, const Rational& mu, s
     inner_.emplace_back(polyhedron, mu, m, PyramidKind::inner);
     outer_.emplace_back(polyhedron, mu, m, PyramidKind::outer);
   }
-}
-
-DualCertificate dual_certificate(const std::vector<const FacetedVolume*>& volumes,
-                                 const std::vector<std::vector<Rational>>& multipliers) {
-  DualCertificate c;
-  for (std::size_t i = 0; i < volumes.size(); ++i) {
-    Vec3q w{};
-    for (std::size_t h = 0; h < volumes[i]->halfspaces.size(); ++h)
-      if (sgn(multipliers[i][h]) != 0) w = w - multipliers[i][h] * volumes[i]->halfspaces[h].normal;
-    c.w.push_back(w);
-  }
-  return c;
 }
 
 PieceVerdict certify_piece(const Polyhedron& polyhedron, const Rational& mu, const std::vector<UnionVolume>& volumes,

@@ -36,9 +36,4 @@ struct PieceVerdict {
 PieceVerdict certify_piece(const Polyhedron& polyhedron, const Rational& mu, const std::vector<UnionVolume>& volumes,
                            const FacetedLadder& ladder, const std::vector<PieceFace>& piece);
 
-// The dual certificate of SPEC §3 from the multipliers of an outer piece LP (t* < 0):
-// w_i = -sum_h y_h g_h over the half-spaces g·x >= b of the piece's i-th volume.
-DualCertificate dual_certificate(const std::vector<const FacetedVolume*>& volumes,
-                                 const std::vector<std::vector<Rational>>& multipliers);
-
 }  // namespace regrasp

@@ -7,8 +7,8 @@
 #include "core/rigid_motion.h"
 #include "core/union_volume.h"
 #include "quadric/decision/algebraic_decision.h"
+#include "quadric/decision/piece_decision.h"
 #include "quadric/boundary_patches.h"
-#include "quadric/certificate_search.h"
 #include "quadric/certificates/inner_interior_point.h"
 #include "quadric/faceted/piece_lp.h"
 
@@ -37,7 +37,7 @@ bool in_piece(const std::vector<UnionVolume>& volumes, const std::vector<PieceFa
   return true;
 }
 
-// Where the certificate fast path settles a piece (exactly verified), the algebraic path agrees, and its
+// Where PieceDecider's fast path settles a piece (exactly verified), the algebraic path agrees, and its
 // own certificates check.
 TEST(AlgebraicDecision, AgreesWithTheFastPathOnTheTruncatedOctahedron) {
   const Polyhedron p = regrasp::testing::bundled_object("truncated-octahedron.off");
@@ -45,7 +45,7 @@ TEST(AlgebraicDecision, AgreesWithTheFastPathOnTheTruncatedOctahedron) {
   const AlgebraicPieceDecider decider(p, mu);
   std::vector<UnionVolume> volumes;
   for (std::size_t i = 0; i < p.faces.size(); ++i) volumes.emplace_back(p, i, mu);
-  const FacetedLadder ladder(p, mu, {8, 16, 32, 64});
+  const PieceDecider fast(p, mu, DecisionMode::fast_then_algebraic);
   const auto combos = enumerate_combos(face_normals(p), mu);
   ASSERT_GE(combos.size(), 2u);
   for (const Combo& c : {combos.front(), combos.back()})
@@ -54,12 +54,9 @@ TEST(AlgebraicDecision, AgreesWithTheFastPathOnTheTruncatedOctahedron) {
       SCOPED_TRACE(::testing::Message() << c[0] << ' ' << c[1] << ' ' << c[2] << ' ' << c[3] << " pattern " << pattern);
       const PieceDecision d = decider.decide(piece);
       EXPECT_EQ(d.path, DecisionPath::algebraic);
-      const PieceVerdict v = certify_piece(p, mu, volumes, ladder, piece);
-      if (v.kind == PieceVerdict::Kind::interior) {
-        EXPECT_EQ(d.status, PieceStatus::interior);
-      }
-      if (v.kind == PieceVerdict::Kind::empty) {
-        EXPECT_EQ(d.status, PieceStatus::empty);
+      const PieceDecision v = fast.decide(piece);
+      if (v.path == DecisionPath::fast) {
+        EXPECT_EQ(d.status, v.status);
       }
       if (d.status == PieceStatus::interior) {
         ASSERT_TRUE(d.point);

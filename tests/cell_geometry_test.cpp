@@ -12,7 +12,7 @@
 #include "core/read_polyhedron.h"
 #include "core/rigid_motion.h"
 #include "core/union_volume.h"
-#include "quadric/decision/algebraic_decision.h"
+#include "quadric/decision/cell_geometry.h"
 #include "quadric/boundary_patches.h"
 #include "quadric/faceted/faceted_volume.h"
 #include "quadric/decision/piece_decision.h"
@@ -156,7 +156,7 @@ TEST(CellGeometry, TetrahedronCellIsOnItsBoundaryAndSymmetric) {
   ASSERT_EQ(combos.size(), 1u);
   const Combo& c = combos.front();
   const Pieces pieces = decide_pieces(p, mu, c);
-  const CellGeometry g = AlgebraicPieceDecider(p, mu).focus_cell_geometry(c, pieces.status);
+  const CellGeometry g = FocusCellGeometry(p, mu).geometry(c, pieces.status);
   ASSERT_FALSE(g.vertices.empty());
   expect_vertices_on_the_boundary(p, mu, c, g);
   for (const Vec3q& w : pieces.points) EXPECT_TRUE(box_of(g).holds(w));
@@ -214,7 +214,7 @@ TEST(CellGeometry, TetrahedronBoxLiesBetweenTheInnerAndOuterFacetedCells) {
   const Polyhedron p = regrasp::testing::bundled_object("tetrahedron.off");
   const Rational mu(1, 5);
   const Combo c = enumerate_combos(face_normals(p), mu).front();
-  const CellGeometry g = AlgebraicPieceDecider(p, mu).focus_cell_geometry(c, decide_pieces(p, mu, c).status);
+  const CellGeometry g = FocusCellGeometry(p, mu).geometry(c, decide_pieces(p, mu, c).status);
   expect_box_between_faceted_cells(p, mu, c, g);
 }
 
@@ -225,7 +225,7 @@ TEST(CellGeometry, RigidMotionKeepsTheVertexCount) {
   const Polyhedron p = regrasp::testing::bundled_object("tetrahedron.off");
   const Rational mu(1, 5);
   const Combo c = enumerate_combos(face_normals(p), mu).front();
-  const CellGeometry g = AlgebraicPieceDecider(p, mu).focus_cell_geometry(c, decide_pieces(p, mu, c).status);
+  const CellGeometry g = FocusCellGeometry(p, mu).geometry(c, decide_pieces(p, mu, c).status);
   const Vec3q t{Rational(1, 2), Rational(-3, 4), Rational(2)};
   RigidMotion rotation;
   rotation.rotation = quaternion_rotation(1, 2, 3, 4);
@@ -239,7 +239,7 @@ TEST(CellGeometry, RigidMotionKeepsTheVertexCount) {
     const auto combos = enumerate_combos(face_normals(q), mu);
     ASSERT_EQ(combos.size(), 1u);
     const Combo& d = combos.front();
-    const CellGeometry h = AlgebraicPieceDecider(q, mu).focus_cell_geometry(d, decide_pieces(q, mu, d).status);
+    const CellGeometry h = FocusCellGeometry(q, mu).geometry(d, decide_pieces(q, mu, d).status);
     EXPECT_EQ(h.vertices.size(), g.vertices.size());
     expect_vertices_on_the_boundary(q, mu, d, h);
     if (rotated) {
@@ -270,8 +270,8 @@ const ObjectCells& object_cells(const std::string& name) {
   ObjectCells o{regrasp::testing::bundled_object(name), {}, {}};
   const Rational mu(1, 5);
   o.combos = enumerate_combos(face_normals(o.p), mu);
-  const AlgebraicPieceDecider algebraic(o.p, mu);
-  for (const Combo& c : o.combos) o.cells.push_back(algebraic.focus_cell_geometry(c, decide_pieces(o.p, mu, c).status));
+  const FocusCellGeometry cell_geometry(o.p, mu);
+  for (const Combo& c : o.combos) o.cells.push_back(cell_geometry.geometry(c, decide_pieces(o.p, mu, c).status));
   return cache.emplace(name, std::move(o)).first->second;
 }
 
@@ -421,12 +421,12 @@ TEST(CellGeometry, RotatedOctahedronKeepsTheVertexCount) {
   const Polyhedron p = regrasp::testing::bundled_object("octahedron.off");
   const Rational mu(1, 5);
   const Combo c = enumerate_combos(face_normals(p), mu).front();  // faces keep their ids under `moved`
-  const CellGeometry g = AlgebraicPieceDecider(p, mu).focus_cell_geometry(c, decide_pieces(p, mu, c).status);
+  const CellGeometry g = FocusCellGeometry(p, mu).geometry(c, decide_pieces(p, mu, c).status);
   RigidMotion motion;
   motion.rotation = quaternion_rotation(1, 2, 3, 4);
   motion.translation = {Rational(1, 3), Rational(0), Rational(-1, 2)};
   const Polyhedron q = moved(p, motion);
-  const CellGeometry h = AlgebraicPieceDecider(q, mu).focus_cell_geometry(c, decide_pieces(q, mu, c).status);
+  const CellGeometry h = FocusCellGeometry(q, mu).geometry(c, decide_pieces(q, mu, c).status);
   EXPECT_EQ(h.vertices.size(), g.vertices.size());
   for (int k = 0; k < 3; ++k) EXPECT_TRUE(h.box_tight[k]) << k;
   expect_vertices_on_the_boundary(q, mu, c, h);

@@ -1,10 +1,11 @@
-// SPEC §3 dual certificates and the certificate fast path on pieces with known answers: a thin slab whose
+// SPEC §3 dual certificates and PieceDecider's fast path on pieces with known answers: a thin slab whose
 // two big faces, taken on their far sides, are separated by the plane z = 1/2 (empty), the same faces
 // facing each other (interior), a hand-made certificate, and corrupted ones that the checker must refuse.
 #include "core/convex_hull.h"
 #include "core/union_volume.h"
 #include "quadric/certificates/certificate_check.h"
-#include "quadric/certificate_search.h"
+#include "quadric/certificates/dual_certificate.h"
+#include "quadric/decision/piece_decision.h"
 #include "quadric/faceted/piece_lp.h"
 
 #include <gtest/gtest.h>
@@ -55,9 +56,9 @@ TEST_F(SlabCase, HandMadeSeparationIsACertificate) {
 }
 
 TEST_F(SlabCase, FarSidesAreEmptyWithACheckedCertificate) {
-  const FacetedLadder ladder(p, mu, {8, 16});
-  const PieceVerdict v = certify_piece(p, mu, volumes, ladder, apart);
-  ASSERT_EQ(v.kind, PieceVerdict::Kind::empty);
+  const PieceDecision v = PieceDecider(p, mu, DecisionMode::fast_then_algebraic).decide(apart);
+  ASSERT_EQ(v.status, PieceStatus::empty);
+  EXPECT_EQ(v.path, DecisionPath::fast);
   ASSERT_TRUE(v.certificate.has_value());
   EXPECT_EQ(check_dual_certificate(p, mu, apart, *v.certificate), DualCheck::proves_empty);
 
@@ -77,9 +78,10 @@ TEST_F(SlabCase, FarSidesAreEmptyWithACheckedCertificate) {
 }
 
 TEST_F(SlabCase, FacingSidesAreInteriorWithAPointInsideTheTrueVolumes) {
-  const FacetedLadder ladder(p, mu, {8});
-  const PieceVerdict v = certify_piece(p, mu, volumes, ladder, facing);
-  ASSERT_EQ(v.kind, PieceVerdict::Kind::interior);
+  const PieceDecision v = PieceDecider(p, mu, DecisionMode::fast_then_algebraic).decide(facing);
+  ASSERT_EQ(v.status, PieceStatus::interior);
+  EXPECT_EQ(v.path, DecisionPath::fast);
+  ASSERT_TRUE(v.point.has_value());
   EXPECT_EQ(volumes[bottom].locate(*v.point, Side::above), Location::inside);
   EXPECT_EQ(volumes[top].locate(*v.point, Side::above), Location::inside);
   EXPECT_GT(v.point->z, 0);

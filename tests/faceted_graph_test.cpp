@@ -7,7 +7,7 @@
 #include "core/read_polyhedron.h"
 #include "core/union_volume.h"
 #include "graph/faceted_builder.h"
-#include "quadric/certificate_search.h"
+#include "quadric/decision/piece_decision.h"
 #include "quadric/faceted/faceted_volume.h"
 #include "core/random_polyhedron.h"
 
@@ -91,13 +91,14 @@ TEST(FacetedGraph, TruncatedOctahedronEveryCellAndLinkInterior) {
       }
     }
   }
-  // The certificate fast path on the TRUE pieces: the all-above piece of every combo holds the centre.
-  const FacetedLadder ladder(p, mu, {8, 16});
+  // PieceDecider's fast path on the TRUE pieces: the all-above piece of every combo holds the centre.
+  const PieceDecider decider(p, mu, DecisionMode::fast_then_algebraic);
   for (const Combo& c : combos) {
     std::vector<PieceFace> piece;
     for (std::size_t f : c) piece.push_back({f, Side::above});
-    const PieceVerdict v = certify_piece(p, mu, u, ladder, piece);
-    ASSERT_EQ(v.kind, PieceVerdict::Kind::interior);
+    const PieceDecision v = decider.decide(piece);
+    ASSERT_EQ(v.status, PieceStatus::interior);
+    EXPECT_EQ(v.path, DecisionPath::fast);
     EXPECT_TRUE(strictly_inside(u, {c.begin(), c.end()}, *v.point));
   }
 }

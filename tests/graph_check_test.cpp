@@ -1,13 +1,13 @@
 // regrasp check's verifier (graph/check/graph_check.h) on certificates whose validity is known by construction:
 // a thin slab, a face with itself, a frustum whose side faces are exactly tangent to the union volume of its
-// base (strip and cone tangencies at irrational points), certificates of another implementation
-// (quadric/certificate_search) on a bundled object, and each kind of corruption with its message.
+// base (strip and cone tangencies at irrational points), PieceDecider's certificates assembled into a graph
+// by hand (not by build_exact) on a bundled object, and each kind of corruption with its message.
 #include "core/combos.h"
 #include "core/convex_hull.h"
 #include "core/geometry_hash.h"
 #include "core/read_polyhedron.h"
 #include "graph/check/graph_check.h"
-#include "quadric/certificate_search.h"
+#include "quadric/decision/piece_decision.h"
 
 #include <gtest/gtest.h>
 
@@ -297,7 +297,7 @@ TEST(GraphCheckPieces, TangencyWhereTheEquationsHoldOnlyAtTheRoot) {
 
 namespace {
 
-// The graph of paper-a-14 at mu = 1/5 with the certificates of quadric/certificate_search: an interior cell
+// The graph of paper-a-14 at mu = 1/5 with PieceDecider's certificates: an interior cell
 // keeps its interior piece's point as witness, an empty one lists all 16 pieces with their duals; empty
 // links join empty cells sharing three faces, their 32 duals extend a cell piece's by w = 0.
 struct CertifiedGraph {
@@ -310,9 +310,7 @@ struct CertifiedGraph {
     g.mu = mu;
     g.method.name = "exact";
     g.combos = enumerate_combos(face_normals(p), mu);
-    std::vector<UnionVolume> volumes;
-    for (std::size_t f = 0; f < p.faces.size(); ++f) volumes.emplace_back(p, f, mu);
-    const FacetedLadder ladder(p, mu, {8, 16});
+    const PieceDecider decider(p, mu, DecisionMode::fast_then_algebraic);
     for (const Combo& combo : g.combos) {
       Cell cell;
       cell.status = CellStatus::empty;
@@ -323,14 +321,18 @@ struct CertifiedGraph {
           piece.push_back({combo[k], (bits >> k) & 1u ? Side::below : Side::above});
           sides += (bits >> k) & 1u ? '-' : '+';
         }
-        const PieceVerdict v = certify_piece(p, mu, volumes, ladder, piece);
-        if (v.kind == PieceVerdict::Kind::interior) {
+        const PieceDecision v = decider.decide(piece);
+        if (v.status == PieceStatus::interior) {
           cell = Cell();
           cell.witness = v.point;
         } else {
-          EXPECT_EQ(v.kind, PieceVerdict::Kind::empty);
+          EXPECT_EQ(v.status, PieceStatus::empty);
+          if (!v.certificate) {  // a constructor cannot ASSERT
+            ADD_FAILURE() << "an empty piece without a certificate";
+            continue;
+          }
           PieceCertificate c{sides, CellStatus::empty, std::nullopt, std::nullopt, v.certificate->w, std::nullopt,
-                             "fast"};
+                             v.path == DecisionPath::fast ? "fast" : "algebraic"};
           cell.pieces.push_back(c);
         }
       }

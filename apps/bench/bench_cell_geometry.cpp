@@ -1,9 +1,9 @@
-// AlgebraicPieceDecider::focus_cell_geometry (papers/exact-method.md §6.5) on the first non-empty cells of
+// FocusCellGeometry::geometry (papers/exact-method.md §6.5) on the first non-empty cells of
 // bundled objects at mu = 1/5: CPU time per cell, with the mean vertex count and the share of box axes
 // that are exact (tight) as counters. Piece statuses come from PieceDecider, outside the timing.
 #include "core/combos.h"
 #include "core/read_polyhedron.h"
-#include "quadric/decision/algebraic_decision.h"
+#include "quadric/decision/cell_geometry.h"
 #include "quadric/decision/piece_decision.h"
 
 #include <benchmark/benchmark.h>
@@ -40,11 +40,11 @@ void BM_CellGeometry(benchmark::State& state) {
     state.SkipWithError("no non-empty cell");
     return;
   }
-  const AlgebraicPieceDecider algebraic(p, mu);
+  const FocusCellGeometry cell_geometry(p, mu);
   double vertices = 0, tight = 0;
   for (auto _ : state)
     for (const auto& [combo, status] : cells) {
-      const CellGeometry g = algebraic.focus_cell_geometry(combo, status);
+      const CellGeometry g = cell_geometry.geometry(combo, status);
       vertices += static_cast<double>(g.vertices.size());
       for (bool t : g.box_tight) tight += t;
     }

@@ -3,13 +3,13 @@
 // coefficients of thousands of bits, tested against the four closed union volumes), per vertex.
 //
 // The cells, their witnesses (an interior piece's point) and their geometry come from PieceDecider and
-// AlgebraicPieceDecider::focus_cell_geometry, outside the timing. Before the interval signs of
+// FocusCellGeometry::geometry, outside the timing. Before the interval signs of
 // papers/graph-check.md §2 this took about 1 s per vertex.
 #include "core/combos.h"
 #include "core/geometry_hash.h"
 #include "core/read_polyhedron.h"
 #include "graph/check/graph_check.h"
-#include "quadric/decision/algebraic_decision.h"
+#include "quadric/decision/cell_geometry.h"
 #include "quadric/decision/piece_decision.h"
 
 #include <benchmark/benchmark.h>
@@ -29,7 +29,7 @@ void BM_CheckCellGeometry(benchmark::State& state) {
   const std::string name = objects[state.range(0)];
   const Polyhedron p = read_polyhedron(std::string(REGRASP_SOURCE_DIR) + "/data/objects/" + name);
   const PieceDecider decider(p, mu, DecisionMode::fast_then_algebraic);
-  const AlgebraicPieceDecider algebraic(p, mu);
+  const FocusCellGeometry cell_geometry(p, mu);
   SwitchingGraph g;
   g.object = {name, p.faces.size(), geometry_hash(p)};
   g.mu = mu;
@@ -52,7 +52,7 @@ void BM_CheckCellGeometry(benchmark::State& state) {
       }
     }
     if (cell.status == CellStatus::empty) continue;
-    cell.geometry = algebraic.focus_cell_geometry(c, status);
+    cell.geometry = cell_geometry.geometry(c, status);
     vertices += cell.geometry->vertices.size();
     g.combos.push_back(c);
     g.cells[c] = cell;

@@ -1,9 +1,8 @@
 // Faceted method costs on the 42-face objects (mu = 1/10): one piece LP (4 faces) at m = 8..64, a cell (its
-// 16 pieces, early exit) and a link (32 pieces); and the share of TRUE pieces the certificate fast path
-// settles with inner/outer pyramids at each m (reported as counters: settled_interior/empty per level).
+// 16 pieces, early exit) and a link (32 pieces); and the share of TRUE pieces PieceDecider's fast path
+// settles, per status (counters <status>_fast, and algebraic for the rest).
 #include "core/read_polyhedron.h"
-#include "core/union_volume.h"
-#include "quadric/certificate_search.h"
+#include "quadric/decision/piece_decision.h"
 #include "quadric/faceted/piece_lp.h"
 
 #include <benchmark/benchmark.h>
@@ -72,33 +71,30 @@ void BM_AllPieces(benchmark::State& state) {
 }
 BENCHMARK(BM_AllPieces)->ArgsProduct({{0, 1}, {4, 5}})->Unit(benchmark::kMillisecond)->Iterations(4);
 
-// The certificate fast path on 4-face TRUE pieces: the share settled at each facet count.
-void BM_CertifyPieces(benchmark::State& state) {
+// PieceDecider on 4-face TRUE pieces: the share of each status settled by the fast path, and the share
+// it leaves to the algebraic path.
+void BM_DecidePieces(benchmark::State& state) {
   const Polyhedron& p = object(static_cast<int>(state.range(0)));
   const Rational mu(1, 10);
-  const FacetedLadder ladder(p, mu);
-  std::vector<UnionVolume> u;
-  for (std::size_t i = 0; i < p.faces.size(); ++i) u.emplace_back(p, i, mu);
+  const PieceDecider decider(p, mu, DecisionMode::fast_then_algebraic);
   const auto sets = face_sets(p, 8);
-  std::map<std::size_t, std::size_t> interior, empty;
-  std::size_t undecided = 0, pieces = 0;
+  std::map<std::string, std::size_t> fast;
+  std::size_t algebraic = 0, pieces = 0;
   for (auto _ : state)
     for (const auto& s : sets)
       for (unsigned pattern = 0; pattern < 16; ++pattern) {
         std::vector<PieceFace> piece;
         for (std::size_t j = 0; j < 4; ++j) piece.push_back({s[j], (pattern >> j) & 1u ? Side::below : Side::above});
-        const PieceVerdict v = certify_piece(p, mu, u, ladder, piece);
+        const PieceDecision d = decider.decide(piece);
         ++pieces;
-        if (v.kind == PieceVerdict::Kind::interior) ++interior[v.facets];
-        else if (v.kind == PieceVerdict::Kind::empty) ++empty[v.facets];
-        else ++undecided;
+        if (d.path == DecisionPath::fast) ++fast[to_string(d.status)];
+        else ++algebraic;
       }
-  for (auto [m, c] : interior) state.counters["interior_m" + std::to_string(m)] = double(c) / pieces;
-  for (auto [m, c] : empty) state.counters["empty_m" + std::to_string(m)] = double(c) / pieces;
-  state.counters["undecided"] = double(undecided) / pieces;
+  for (const auto& [status, c] : fast) state.counters[status + "_fast"] = double(c) / pieces;
+  state.counters["algebraic"] = double(algebraic) / pieces;
   state.SetLabel(objects[state.range(0)]);
 }
-BENCHMARK(BM_CertifyPieces)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_DecidePieces)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 

@@ -3,12 +3,11 @@
 #pragma once
 //
 // Complete on its own (DecisionMode::algebraic_only runs it on every piece); PieceDecider calls it for
-// what the fast path leaves open. decide() is thread-safe. Also the exact geometry of a focus cell.
+// what the fast path leaves open. decide() is thread-safe. The focus cell's geometry, which shares its
+// context: cell_geometry.h.
 
-#include "core/combos.h"
 #include "quadric/decision/piece_decision.h"
 
-#include <array>
 #include <memory>
 
 namespace regrasp {
@@ -18,14 +17,9 @@ class AlgebraicPieceDecider {
   AlgebraicPieceDecider(const Polyhedron& polyhedron, const Rational& mu);
   ~AlgebraicPieceDecider();
   PieceDecision decide(const std::vector<PieceFace>& piece) const;
-  // The vertices and bounding box of the focus cell of `combo` (papers/exact-method.md §6.5), given the
-  // exact status of each of its 16 pieces (pattern bit k set: combo[k] below), as PieceDecider decides
-  // them; the non-empty ones only prune. Empty geometry when every piece is empty.
-  CellGeometry focus_cell_geometry(const Combo& combo, const std::array<PieceStatus, 16>& pieces) const;
-
-  struct Impl;
 
  private:
+  struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 

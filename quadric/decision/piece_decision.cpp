@@ -6,8 +6,9 @@
 #include "quadric/decision/algebraic_decision.h"
 #include "quadric/certificates/basis_certificate.h"
 #include "quadric/certificates/certificate_filter.h"
-#include "quadric/certificate_search.h"
+#include "quadric/certificates/dual_certificate.h"
 #include "quadric/certificates/edge_certificate.h"
+#include "quadric/certificates/no_interior_certificate.h"
 #include "quadric/faceted/faceted_rows.h"
 #include "quadric/faceted/lp_frame.h"
 #include "core/strict_inside.h"
@@ -86,21 +87,6 @@ PieceDecision touching(const Vec3q& x, DualCertificate c) {
 }
 
 Vec3q exact(const Vec3d& x) { return {rational_from_double(x.x), rational_from_double(x.y), rational_from_double(x.z)}; }
-
-// A face on both sides puts the piece in its plane: w = -s N on its two factors proves no interior.
-std::optional<DualCertificate> same_face_certificate(const Polyhedron& polyhedron, const std::vector<PieceFace>& piece) {
-  for (std::size_t i = 0; i < piece.size(); ++i)
-    for (std::size_t j = i + 1; j < piece.size(); ++j)
-      if (piece[i].face == piece[j].face && piece[i].side != piece[j].side) {
-        DualCertificate c;
-        c.w.assign(piece.size(), Vec3q{});
-        const Vec3q& n = polyhedron.faces[piece[i].face].normal;
-        c.w[i] = Rational(-static_cast<int>(piece[i].side)) * n;
-        c.w[j] = Rational(-static_cast<int>(piece[j].side)) * n;
-        return c;
-      }
-  return std::nullopt;
-}
 
 }  // namespace
 

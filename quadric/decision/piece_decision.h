@@ -4,9 +4,10 @@
 //
 // A piece is a list of factors (face, side). A face may appear twice, once per side: P+ ∩ P- = F, the
 // face polygon, which is how the builder asks whether two pieces of a cell meet on a face (SPEC §4).
-// Two paths decide: `fast` (a double solver proposes, exact arithmetic verifies: certificate_search)
-// and `algebraic` (SPEC §5: candidate points, CGAL's algebraic kernel). Whichever decides, the
-// decision carries data an independent checker re-verifies (regrasp check; papers/exact-method.md).
+// Two paths decide: `fast` (double LPs on faceted pieces propose, exact arithmetic verifies:
+// piece_decision.cpp) and `algebraic` (SPEC §5: candidate points, CGAL's algebraic kernel). Whichever
+// decides, the decision carries data an independent checker re-verifies (regrasp check;
+// papers/exact-method.md).
 
 #include "core/polyhedron.h"
 #include "core/union_volume.h"
@@ -51,9 +52,8 @@ class PieceDecider {
   ~PieceDecider();
   PieceDecision decide(const std::vector<PieceFace>& piece) const;
 
-  struct Impl;
-
  private:
+  struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 
