@@ -1,5 +1,7 @@
 #include "core/face_geometry.h"
 
+#include "core/rational_math.h"
+
 #include <cstdlib>
 
 namespace regrasp {
@@ -26,8 +28,7 @@ Vec3q newell_normal(const std::vector<Vec3q>& polygon) {
 }
 
 Vec3q primitive_integer_vector(const Vec3q& v) {
-  Integer den_lcm = 1;
-  for (const Rational* c : {&v.x, &v.y, &v.z}) mpz_lcm(den_lcm.get_mpz_t(), den_lcm.get_mpz_t(), c->get_den_mpz_t());
+  const Integer den_lcm = common_denominator(v);
   Integer n[3] = {v.x.get_num() * (den_lcm / v.x.get_den()), v.y.get_num() * (den_lcm / v.y.get_den()),
                   v.z.get_num() * (den_lcm / v.z.get_den())};
   Integer g = 0;

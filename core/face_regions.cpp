@@ -1,8 +1,10 @@
 #include "core/face_regions.h"
 
 #include "core/face_geometry.h"
+#include "core/rational_math.h"
 #include "core/errors.h"
 
+#include <array>
 #include <stdexcept>
 #include <string>
 
@@ -10,8 +12,7 @@ namespace regrasp {
 
 IntegerPoint integer_point(const Vec3q& x) {
   IntegerPoint p;
-  mpz_lcm(p.d.get_mpz_t(), x.x.get_den_mpz_t(), x.y.get_den_mpz_t());
-  mpz_lcm(p.d.get_mpz_t(), p.d.get_mpz_t(), x.z.get_den_mpz_t());
+  p.d = common_denominator(x);
   p.x = x.x.get_num() * (p.d / x.x.get_den());
   p.y = x.y.get_num() * (p.d / x.y.get_den());
   p.z = x.z.get_num() * (p.d / x.z.get_den());
@@ -19,8 +20,8 @@ IntegerPoint integer_point(const Vec3q& x) {
 }
 
 IntegerForm integer_form(const Vec3q& c, const Rational& o) {
-  Integer l = 1, g = 0;
-  for (const Rational* q : {&c.x, &c.y, &c.z, &o}) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), q->get_den_mpz_t());
+  const Integer l = common_denominator(std::array<Rational, 4>{c.x, c.y, c.z, o});
+  Integer g = 0;
   auto scaled = [&l](const Rational& q) { return Integer(q.get_num() * (l / q.get_den())); };
   IntegerForm f{scaled(c.x), scaled(c.y), scaled(c.z), scaled(o), 0};
   for (const Integer* z : {&f.cx, &f.cy, &f.cz, &f.offset}) mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), z->get_mpz_t());

@@ -2,6 +2,8 @@
 // (CGAL Algebraic_kernel_d_1 over GMP with MPFI): the only translation unit with these headers.
 #include "quadric/algebraic_points.h"
 
+#include "core/rational_math.h"
+
 #include <CGAL/Algebraic_kernel_d_1.h>
 #include <CGAL/Gmpq.h>
 #include <CGAL/Gmpz.h>
@@ -25,14 +27,6 @@ using AK = CGAL::Algebraic_kernel_d_1<Z>;
 using Real = AK::Algebraic_real_1;
 
 Z to_gmpz(const Integer& n) { return Z(n.get_mpz_t()); }
-
-// The least common multiple of the denominators: a positive scale that makes every value an integer.
-template <class Range>
-Integer common_denominator(const Range& values) {
-  Integer lcm = 1;
-  for (const Rational& a : values) mpz_lcm(lcm.get_mpz_t(), lcm.get_mpz_t(), a.get_den_mpz_t());
-  return lcm;
-}
 
 // The coefficients of q in one list: A (row-major), b, c.
 std::vector<Rational> coefficients(const Quadric& q) {
@@ -194,18 +188,6 @@ class Modulus {
   Poly1 m_;
 };
 
-std::string decimal_text(const Rational& q, int digits) {
-  // Round |q|·10^digits to the nearest integer, then place the point.
-  Integer scale;
-  mpz_ui_pow_ui(scale.get_mpz_t(), 10, static_cast<unsigned long>(digits));
-  const Rational scaled = abs(q) * scale + Rational(1, 2);
-  const Integer n = scaled.get_num() / scaled.get_den();
-  std::string s = n.get_str();
-  if (static_cast<int>(s.size()) <= digits) s.insert(0, static_cast<std::size_t>(digits) + 1 - s.size(), '0');
-  s.insert(s.size() - static_cast<std::size_t>(digits), ".");
-  return (sgn(q) < 0 && n != 0 ? "-" : "") + s;
-}
-
 }  // namespace
 
 // ---- The point -----------------------------------------------------------------------------------------
@@ -303,7 +285,7 @@ std::array<std::string, 3> AlgebraicPoint::decimals(int digits) const {
   // The midpoint of an enclosure ten times finer, rounded: off by < 10^-digits / 2 + 10^-(digits+1) / 2.
   const auto box = enclosure(digits + 1);
   std::array<std::string, 3> text;
-  for (int i = 0; i < 3; ++i) text[i] = decimal_text((box[i].lower + box[i].upper) / 2, digits);
+  for (int i = 0; i < 3; ++i) text[i] = to_decimal((box[i].lower + box[i].upper) / 2, digits, Rounding::nearest);
   return text;
 }
 

@@ -1,6 +1,6 @@
 #include "quadric/boundary_patches.h"
 
-#include "core/errors.h"
+#include "core/precondition.h"
 
 #include <string>
 
@@ -25,8 +25,8 @@ Quadric negated(const Quadric& q) { return Rational(-1) * q; }
 }  // namespace
 
 PieceBoundary piece_boundary(const Polyhedron& p, std::size_t face, const Rational& mu, Side side) {
-  if (face >= p.faces.size()) throw InputError("piece_boundary: face " + std::to_string(face) + " does not exist");
-  if (sgn(mu) <= 0) throw InputError("piece_boundary: mu must be > 0, got " + to_string(mu));
+  REGRASP_PRECONDITION(face < p.faces.size(), "face " + std::to_string(face) + " does not exist");
+  REGRASP_PRECONDITION(sgn(mu) > 0, "mu must be > 0, got " + to_string(mu));
   PieceBoundary b;
   b.face = face;
   b.side = side;

@@ -2,6 +2,7 @@
 // the exact factorisation of a member of rank ≤ 2 into two rational planes.
 #include "quadric/pencil_split.h"
 
+#include "core/rational_math.h"
 #include "quadric/algebraic_points.h"
 
 #include <algorithm>
@@ -89,16 +90,6 @@ std::vector<Rational> pencil_determinant(const Mat4q& a, const Mat4q& b) {
   return p;
 }
 
-bool is_square(const Rational& q, Rational& root) {
-  if (sgn(q) < 0 || !mpz_perfect_square_p(q.get_num_mpz_t()) || !mpz_perfect_square_p(q.get_den_mpz_t())) return false;
-  Integer n, d;
-  mpz_sqrt(n.get_mpz_t(), q.get_num_mpz_t());
-  mpz_sqrt(d.get_mpz_t(), q.get_den_mpz_t());
-  root = Rational(n, d);
-  root.canonicalize();
-  return true;
-}
-
 bool is_constant(const Quadric& l) { return sgn(l.b.x) == 0 && sgn(l.b.y) == 0 && sgn(l.b.z) == 0; }
 
 // Two affine functions with the same zero plane (proportional).
@@ -136,8 +127,9 @@ std::optional<std::array<Quadric, 2>> split_planes(const Quadric& q) {
           if (sgn(delta) != 0) return;
         }
     }();
-    Rational root;
-    if (i == 4 || !is_square(-delta, root)) return std::nullopt;  // complex conjugate or irrational planes
+    const std::optional<Rational> r = i == 4 ? std::nullopt : rational_sqrt(-delta);
+    if (!r) return std::nullopt;  // complex conjugate or irrational planes
+    const Rational& root = *r;
     // m_ii s² + 2 m_ij s t + m_jj t² = (α1 s + β1 t)(α2 s + β2 t)
     std::array<std::pair<Rational, Rational>, 2> f;
     if (sgn(m[i][i]) != 0)

@@ -4,7 +4,7 @@
 // algebraic points that the patches place exactly.
 #include "quadric/boundary_patches.h"
 
-#include "core/errors.h"
+#include "core/precondition.h"
 #include "core/make_polyhedron.h"
 #include "core/union_volume.h"
 #include "quadric/algebraic_points.h"
@@ -167,7 +167,7 @@ TEST(PieceBoundary, EdgeStripsArePlanePairsThroughTheEdge) {
       EXPECT_EQ(q(b.vertices[(k + 1) % b.vertices.size()]), 0);
     }
   }
-  EXPECT_THROW(piece_boundary(p, 0, 0, Side::above), InputError);
+  EXPECT_THROW(piece_boundary(p, 0, 0, Side::above), PreconditionError);
 }
 
 TEST(PieceBoundary, ALineCrossesTheBoundaryWhereThePatchesSay) {

@@ -1,7 +1,7 @@
 // Faceted pyramids and faceted volumes against facts known independently of their construction: the
 // cone tests written out again here, random directions (inner pyramid ⊆ cone ⊆ outer pyramid), and the
 // TRUE union volume's exact locate (inner faceted volume ⊆ P± ⊆ outer faceted volume).
-#include "core/errors.h"
+#include "core/precondition.h"
 #include "core/union_volume.h"
 #include "quadric/faceted/faceted_pyramid.h"
 #include "quadric/faceted/faceted_volume.h"
@@ -104,11 +104,11 @@ TEST(FacetedPyramid, VerificationRejectsTheWrongKind) {
   EXPECT_FALSE(verify_pyramid(out, n, Rational(1, 5)));
 }
 
-TEST(FacetedPyramid, BadInputIsRefused) {
+TEST(FacetedPyramid, BrokenPreconditionsAreRefused) {
   const Vec3q n{Rational(0), Rational(0), Rational(1)};
-  EXPECT_THROW(faceted_pyramid(n, Rational(0), 8, PyramidKind::inner), InputError);
-  EXPECT_THROW(faceted_pyramid(n, Rational(1, 5), 2, PyramidKind::inner), InputError);
-  EXPECT_THROW(faceted_pyramid(Vec3q{}, Rational(1, 5), 8, PyramidKind::outer), InputError);
+  EXPECT_THROW(faceted_pyramid(n, Rational(0), 8, PyramidKind::inner), PreconditionError);
+  EXPECT_THROW(faceted_pyramid(n, Rational(1, 5), 2, PyramidKind::inner), PreconditionError);
+  EXPECT_THROW(faceted_pyramid(Vec3q{}, Rational(1, 5), 8, PyramidKind::outer), PreconditionError);
 }
 
 // Inner faceted P± ⊆ true P± ⊆ outer faceted P±, point by point, with the exact locate of each. A missing

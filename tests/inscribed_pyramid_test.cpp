@@ -1,6 +1,7 @@
 // The converging inner pyramids against facts independent of their construction: the cone test written
 // out again (pyramid ⊆ K), the convergence bound of papers/exact-method.md §6.4 on directions sampled
 // right at the shrunk circle (K shrunk by 1 − delta ⊆ pyramid), and the strips' exact cone generators.
+#include "core/face_geometry.h"
 #include "core/read_polyhedron.h"
 #include "core/rigid_motion.h"
 #include "quadric/faceted/inscribed_pyramid.h"
@@ -93,7 +94,7 @@ TEST(InscribedPyramid, HoldsTheExactStripGeneratorsOfRationalEdges) {
       const Rational length = rational_from_double(std::sqrt(dot(e, e).get_d()));  // the cube's edge: 2
       ASSERT_EQ(length * length, dot(e, e));
       for (int s : {1, -1}) {
-        const Vec3q g = primitive_vector(length * N + Rational(s) * mu * cross(e, N));
+        const Vec3q g = primitive_integer_vector(length * N + Rational(s) * mu * cross(e, N));
         SCOPED_TRACE("face " + std::to_string(f) + " edge " + std::to_string(k) + " sign " + std::to_string(s));
         EXPECT_EQ((1 + mu * mu) * dot(g, N) * dot(g, N), dot(g, g) * dot(N, N));  // on ∂K
         EXPECT_NE(std::find(pyramid.generators.begin(), pyramid.generators.end(), g), pyramid.generators.end());

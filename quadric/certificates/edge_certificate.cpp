@@ -1,5 +1,7 @@
 #include "quadric/certificates/edge_certificate.h"
 
+#include "core/rational_math.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -74,11 +76,8 @@ std::optional<DualCertificate> edge_certificate(const Polyhedron& polyhedron, co
       const Vec3q &ni = polyhedron.faces[fi].normal, &nj = polyhedron.faces[fj].normal;
       std::vector<Vec3q> candidates{ni, -ni, nj, -nj};
       const Rational e2 = squared_length(e);
-      if (mpz_perfect_square_p(e2.get_num_mpz_t()) && mpz_perfect_square_p(e2.get_den_mpz_t())) {
-        Integer num, den;
-        mpz_sqrt(num.get_mpz_t(), e2.get_num_mpz_t());
-        mpz_sqrt(den.get_mpz_t(), e2.get_den_mpz_t());
-        const Rational length(num, den);
+      if (const std::optional<Rational> root = rational_sqrt(e2)) {
+        const Rational& length = *root;
         for (const Vec3q* n : {&ni, &nj})
           for (int s : {1, -1}) {
             const Vec3q w = Rational(mu * length) * *n + Rational(s) * cross(*n, e);

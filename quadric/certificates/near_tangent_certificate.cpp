@@ -1,24 +1,14 @@
 #include "quadric/certificates/near_tangent_certificate.h"
 
+#include "core/rational_math.h"
+
 namespace regrasp {
 namespace {
 
 // √q when it is rational, else the least k / (den(q) 2^64) above it (k integer), for rational q ≥ 0.
 Rational sqrt_above(const Rational& q) {
-  const Integer &n = q.get_num(), &d = q.get_den();
-  Integer r;
-  if (mpz_perfect_square_p(n.get_mpz_t()) && mpz_perfect_square_p(d.get_mpz_t())) {
-    Integer rd;
-    mpz_sqrt(r.get_mpz_t(), n.get_mpz_t());
-    mpz_sqrt(rd.get_mpz_t(), d.get_mpz_t());
-    return Rational(r) / Rational(rd);
-  }
-  Integer num = n * d;  // √q = √(n d 2^128) / (d 2^64)
-  mpz_mul_2exp(num.get_mpz_t(), num.get_mpz_t(), 128);
-  mpz_sqrt(r.get_mpz_t(), num.get_mpz_t());
-  Integer scale = d;
-  mpz_mul_2exp(scale.get_mpz_t(), scale.get_mpz_t(), 64);
-  return Rational(r + 1) / Rational(scale);  // r² < num: not a square
+  if (const std::optional<Rational> r = rational_sqrt(q)) return *r;
+  return sqrt_bracket(q, 64).second;
 }
 
 // h − t s N with t ≥ mu|h|/|N|: in the polar cone of sK ((1+mu²)(w·N)² ≥ mu²|w|²|N|² ⟺ t|N| ≥ mu|h|).

@@ -1,5 +1,6 @@
 #include "quadric/certificates/no_interior_certificate.h"
 
+#include "core/rational_math.h"
 #include "quadric/certificates/dual_certificate.h"
 #include "quadric/faceted/piece_lp.h"
 
@@ -50,12 +51,8 @@ std::optional<DualCertificate> two_face_certificate(const Polyhedron& polyhedron
         }
         const Rational disc = c1 * c1 - 4 * c2 * c0;
         if (sgn(disc) < 0) continue;
-        if (mpz_perfect_square_p(disc.get_num_mpz_t()) && mpz_perfect_square_p(disc.get_den_mpz_t())) {
-          Integer rn, rd;
-          mpz_sqrt(rn.get_mpz_t(), disc.get_num_mpz_t());
-          mpz_sqrt(rd.get_mpz_t(), disc.get_den_mpz_t());
-          const Rational r = Rational(rn) / Rational(rd);
-          for (const Rational& sq : {r, Rational(-r)}) roots_exact.push_back((-c1 + sq) / (2 * c2));
+        if (const std::optional<Rational> r = rational_sqrt(disc)) {
+          for (const Rational& sq : {*r, Rational(-*r)}) roots_exact.push_back((-c1 + sq) / (2 * c2));
         } else {
           const double sd = std::sqrt(disc.get_d());
           for (double sq : {sd, -sd}) roots.push_back((-c1.get_d() + sq) / (2 * c2.get_d()));

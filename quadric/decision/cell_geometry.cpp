@@ -5,6 +5,8 @@
 // system of their surfaces is solved once, and the non-empty pieces only prune (exact LPs).
 #include "quadric/decision/cell_geometry.h"
 
+#include "core/rational_math.h"
+
 #include "quadric/decision/algebraic_context.h"
 #include "quadric/faceted/piece_lp.h"
 #include "quadric/pencil_split.h"
@@ -18,21 +20,6 @@
 
 namespace regrasp {
 namespace {
-
-std::string rounded(const Rational& q, int digits, bool up) {
-  Integer scale;
-  mpz_ui_pow_ui(scale.get_mpz_t(), 10, static_cast<unsigned long>(digits));
-  const Rational s = q * scale;
-  Integer n;
-  if (up)
-    mpz_cdiv_q(n.get_mpz_t(), s.get_num_mpz_t(), s.get_den_mpz_t());
-  else
-    mpz_fdiv_q(n.get_mpz_t(), s.get_num_mpz_t(), s.get_den_mpz_t());
-  std::string t = Integer(abs(n)).get_str();
-  if (static_cast<int>(t.size()) <= digits) t.insert(0, static_cast<std::size_t>(digits) + 1 - t.size(), '0');
-  t.insert(t.size() - static_cast<std::size_t>(digits), ".");
-  return (sgn(n) < 0 ? "-" : "") + t;
-}
 
 
 // A boundary patch of the cell, with the non-empty pieces whose outer faceted piece meets its region.
@@ -395,15 +382,14 @@ CellGeometry FocusCellGeometry::geometry(const Combo& combo, const std::array<Pi
     if (x.rational) {
       AlgebraicPointData d;
       const Vec3q& r = *x.rational;
-      Integer L = 1;
-      for (const Rational* a : {&r.x, &r.y, &r.z}) mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), a->get_den_mpz_t());
+      const Integer L = common_denominator(r);
       d.polynomial = {Integer(0), Integer(1)};
       d.lower = -1;
       d.upper = 1;
       const Rational xs[3] = {r.x, r.y, r.z};
       for (int i = 0; i < 3; ++i) {
         d.numerators[i] = {Rational(xs[i] * L).get_num()};
-        d.decimals[i] = rounded(xs[i], 30, false);
+        d.decimals[i] = to_decimal(xs[i], 30, Rounding::down);
       }
       d.denominator = {L};
       out.vertices.push_back(std::move(d));
@@ -413,8 +399,8 @@ CellGeometry FocusCellGeometry::geometry(const Combo& combo, const std::array<Pi
   }
   for (int k = 0; k < 3; ++k)
     if (lo[k]) {
-      out.box_min[k] = rounded(*lo[k], 30, false);
-      out.box_max[k] = rounded(*hi[k], 30, true);
+      out.box_min[k] = to_decimal(*lo[k], 30, Rounding::down);
+      out.box_max[k] = to_decimal(*hi[k], 30, Rounding::up);
     }
   return out;
 }

@@ -1,5 +1,8 @@
 #include "quadric/decision/pruning_regions.h"
 
+#include "core/face_geometry.h"
+#include "core/rational_math.h"
+
 #include "quadric/faceted/halfspace_filter.h"
 #include "quadric/faceted/piece_lp.h"
 
@@ -14,21 +17,11 @@ void add_equality(Region& r, const Quadric& l) {
   add_bound(r, Rational(-1) * l);
 }
 
-// Rationals lo ≤ √q ≤ hi, hi − lo ≤ 2^-40 / den(q), for rational q ≥ 0.
-std::pair<Rational, Rational> sqrt_bracket(const Rational& q) {
-  Integer n = q.get_num() * q.get_den(), r;
-  mpz_mul_2exp(n.get_mpz_t(), n.get_mpz_t(), 80);
-  mpz_sqrt(r.get_mpz_t(), n.get_mpz_t());
-  Integer scale = q.get_den();
-  mpz_mul_2exp(scale.get_mpz_t(), scale.get_mpz_t(), 40);
-  return {Rational(r) / Rational(scale), Rational(r + 1) / Rational(scale)};
-}
-
 }  // namespace
 
 std::optional<HalfSpace> halfspace(const Quadric& l) {
   if (sgn(l.b.x) == 0 && sgn(l.b.y) == 0 && sgn(l.b.z) == 0) return std::nullopt;
-  const Vec3q p = primitive_vector(l.b);
+  const Vec3q p = primitive_integer_vector(l.b);
   const Rational lambda = dot(l.b, p) / dot(p, p);  // b = λ p, λ > 0
   return HalfSpace{p, -l.c / lambda};
 }
@@ -47,7 +40,7 @@ Region strip_region(const PieceBoundary& b, std::size_t k) {
   const Vec3q e = b.vertices[(k + 1) % n] - v;
   const Vec3q m = cross(b.normal, e);
   const Rational s(static_cast<int>(b.side));
-  const auto [lo, hi] = sqrt_bracket(dot(e, e));
+  const auto [lo, hi] = sqrt_bracket(dot(e, e), 40);
   add_bound(r, affine(m - b.mu * lo * s * b.normal, v));
   add_bound(r, affine(b.mu * hi * s * b.normal - m, v));
   return r;

@@ -1,11 +1,13 @@
 // Rational inner and outer pyramids of the friction cone: double construction, exact verification.
 #include "quadric/faceted/faceted_pyramid.h"
 
-#include "core/errors.h"
+#include "core/face_geometry.h"
+#include "core/precondition.h"
 
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 namespace regrasp {
 namespace {
@@ -33,29 +35,19 @@ std::vector<Vec3q> ring_generators(const Vec3q& normal, double rho, std::size_t 
   for (std::size_t k = 0; k < m; ++k) {
     const double phi = 2 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(m);
     const Vec3d d = n + rho * (std::cos(phi) * u + std::sin(phi) * w);
-    out.push_back(primitive_vector({on_grid(d.x, 24), on_grid(d.y, 24), on_grid(d.z, 24)}));
+    out.push_back(primitive_integer_vector({on_grid(d.x, 24), on_grid(d.y, 24), on_grid(d.z, 24)}));
   }
   return out;
 }
 
 }  // namespace
 
-Vec3q primitive_vector(const Vec3q& v) {
-  Integer l = 1;
-  for (const Rational* c : {&v.x, &v.y, &v.z}) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), c->get_den_mpz_t());
-  Integer x = Rational(v.x * l).get_num(), y = Rational(v.y * l).get_num(), z = Rational(v.z * l).get_num();
-  Integer g;
-  mpz_gcd(g.get_mpz_t(), x.get_mpz_t(), y.get_mpz_t());
-  mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), z.get_mpz_t());
-  return {Rational(x / g), Rational(y / g), Rational(z / g)};
-}
-
 std::vector<Vec3q> pyramid_facet_normals(const std::vector<Vec3q>& generators, const Vec3q& normal) {
   std::vector<Vec3q> out;
   for (std::size_t k = 0; k < generators.size(); ++k) {
     Vec3q f = cross(generators[k], generators[(k + 1) % generators.size()]);
     if (f == Vec3q{}) return {};  // coincident generators: not a pyramid
-    f = primitive_vector(f);
+    f = primitive_integer_vector(f);
     out.push_back(sgn(dot(f, normal)) < 0 ? -f : f);
   }
   return out;
@@ -88,9 +80,9 @@ bool verify_pyramid(const FacetedPyramid& p, const Vec3q& normal, const Rational
 }
 
 FacetedPyramid faceted_pyramid(const Vec3q& normal, const Rational& mu, std::size_t facets, PyramidKind kind) {
-  if (sgn(mu) <= 0) throw InputError("faceted pyramid: mu must be positive, got " + to_string(mu));
-  if (facets < 3) throw InputError("faceted pyramid: at least 3 facets are needed, got " + std::to_string(facets));
-  if (normal == Vec3q{}) throw InputError("faceted pyramid: the normal is zero");
+  REGRASP_PRECONDITION(sgn(mu) > 0, "mu must be positive, got " + to_string(mu));
+  REGRASP_PRECONDITION(facets >= 3, "at least 3 facets are needed, got " + std::to_string(facets));
+  REGRASP_PRECONDITION(normal != Vec3q{}, "the normal must not be zero");
   const double tan_theta = mu.get_d();
   const double circumscribed = tan_theta / std::cos(std::numbers::pi / static_cast<double>(facets));
   // Start 2^-20 inside (outside) the exact radius; each failure doubles the margin.

@@ -26,14 +26,11 @@ struct FacetedPyramid {
   std::vector<Vec3q> facet_normals;  // primitive integer, pointing into the pyramid
 };
 
-// Predicates of the friction cone of half-angle atan(mu) about N (N != 0, mu > 0).
-// The primitive integer vector along a non-zero rational vector.
-Vec3q primitive_vector(const Vec3q& v);
-
 // Facet k through generators k and k+1 (mod m), primitive, oriented towards N; empty when two consecutive
 // generators are parallel (no pyramid).
 std::vector<Vec3q> pyramid_facet_normals(const std::vector<Vec3q>& generators, const Vec3q& normal);
 
+// Predicates of the friction cone of half-angle atan(mu) about N (N != 0, mu > 0).
 bool in_friction_cone(const Vec3q& d, const Vec3q& normal, const Rational& mu);
 bool halfspace_contains_friction_cone(const Vec3q& f, const Vec3q& normal, const Rational& mu);
 
@@ -43,7 +40,7 @@ bool verify_pyramid(const FacetedPyramid& pyramid, const Vec3q& normal, const Ra
 
 // Inputs: N (non-zero, rational), mu > 0, m >= 3 facets, the kind.
 // Output: a pyramid that passes verify_pyramid (the double construction is shrunk or enlarged until it
-// does). InputError for mu <= 0, m < 3 or N = 0.
+// does). Preconditions (checked): mu > 0, m >= 3, N != 0.
 FacetedPyramid faceted_pyramid(const Vec3q& normal, const Rational& mu, std::size_t facets, PyramidKind kind);
 
 }  // namespace regrasp

@@ -1,6 +1,8 @@
 // The H-representation of F ⊕ sC for a convex polygon F and a pyramid C (papers/faceted.md §2).
 #include "quadric/faceted/faceted_volume.h"
 
+#include "core/face_geometry.h"
+
 #include <algorithm>
 
 namespace regrasp {
@@ -51,7 +53,7 @@ FacetedVolume faceted_volume(const Polyhedron& polyhedron, std::size_t face, Sid
       std::size_t orthogonal = 0;
       for (const Vec3q& q : pyramid.generators) orthogonal += sgn(dot(g, q)) == 0;
       if (orthogonal > 1) continue;
-      const Vec3q p = primitive_vector(g);
+      const Vec3q p = primitive_integer_vector(g);
       out.halfspaces.push_back({p, dot(p, corners[k])});
     }
   }

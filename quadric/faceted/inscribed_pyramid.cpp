@@ -2,6 +2,9 @@
 // the strips' cone generators, their convex hull (CGAL), verified exactly (papers/exact-method.md §6.4).
 #include "quadric/faceted/inscribed_pyramid.h"
 
+#include "core/face_geometry.h"
+#include "core/rational_math.h"
+
 #include <CGAL/Convex_hull_traits_adapter_2.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/convex_hull_2.h>
@@ -24,12 +27,7 @@ std::size_t bit_length(const Integer& z) { return mpz_sizeinbase(z.get_mpz_t(), 
 // A rational r with (1 - 2^-b) sqrt(q) <= r <= sqrt(q) (`upper`: sqrt(q) <= r <= (1 + 2^-b) sqrt(q)),
 // r = sqrt(q) when q is the square of a rational; q > 0.
 Rational sqrt_bound(const Rational& q, int b, bool upper) {
-  if (mpz_perfect_square_p(q.get_num_mpz_t()) && mpz_perfect_square_p(q.get_den_mpz_t())) {
-    Integer n, d;
-    mpz_sqrt(n.get_mpz_t(), q.get_num_mpz_t());
-    mpz_sqrt(d.get_mpz_t(), q.get_den_mpz_t());
-    return Rational(n, d);  // reduced: so was q
-  }
+  if (const std::optional<Rational> r = rational_sqrt(q)) return *r;
   // q 4^k >= 4^b, so the integer root r >= 2^b and r <= sqrt(q) 2^k < r + 1.
   const long need = 2L * b + 1 + static_cast<long>(bit_length(q.get_den())) - static_cast<long>(bit_length(q.get_num()));
   const unsigned long k = static_cast<unsigned long>(std::max(0L, (need + 1) / 2));
@@ -99,7 +97,7 @@ FacetedPyramid inscribed_pyramid(const Polyhedron& polyhedron, std::size_t face,
   CGAL::convex_hull_2(index.begin(), index.end(), std::back_inserter(hull), Traits(CGAL::make_property_map(points)));
 
   FacetedPyramid p{PyramidKind::inner, {}, {}};
-  for (std::size_t i : hull) p.generators.push_back(primitive_vector(N + points[i].x() * u + points[i].y() * w));
+  for (std::size_t i : hull) p.generators.push_back(primitive_integer_vector(N + points[i].x() * u + points[i].y() * w));
   p.facet_normals = pyramid_facet_normals(p.generators, N);
   if (!verify_pyramid(p, N, mu)) throw std::logic_error("inscribed_pyramid: the construction failed its check");
   return p;
