@@ -9,6 +9,7 @@
 #include "quadric/quadric.h"
 
 #include <array>
+#include <concepts>
 
 namespace regrasp {
 
@@ -40,6 +41,7 @@ std::array<Quadric, 4> normal_products(const Quadric& q1, const Quadric& q2);
 // ∇Q1 × ∇Q2 = 0 and ∇Q1·∇Q2 < 0 at the point whose signs `sign_of(q)` gives (rational points through
 // sign_at, algebraic ones through AlgebraicPoint::sign, as boundary_patches.h's predicates).
 template <class SignOf>
+  requires std::invocable<SignOf&, const Quadric&>
 bool opposite_normals(const Quadric& q1, const Quadric& q2, SignOf&& sign_of) {
   const std::array<Quadric, 4> p = normal_products(q1, q2);
   for (int i = 0; i < 3; ++i)
