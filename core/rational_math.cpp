@@ -16,13 +16,39 @@ std::optional<Rational> rational_sqrt(const Rational& q) {
   return r;
 }
 
+namespace {
+
+// ⌊√x⌋ = ⌊√⌊x⌋⌋ and ⌈√x⌉ = ⌈√⌈x⌉⌉ for rational x ≥ 0, over `scale`.
+Rational over(const Integer& root, const Integer& scale) {
+  Rational r(root, scale);
+  r.canonicalize();
+  return r;
+}
+
+}  // namespace
+
+Rational sqrt_below(const Rational& q, const Integer& scale) {
+  const Rational x = q * scale * scale;
+  Integer n, root;
+  mpz_fdiv_q(n.get_mpz_t(), x.get_num_mpz_t(), x.get_den_mpz_t());
+  mpz_sqrt(root.get_mpz_t(), n.get_mpz_t());
+  return over(root, scale);
+}
+
+Rational sqrt_above(const Rational& q, const Integer& scale) {
+  const Rational x = q * scale * scale;
+  Integer n, root;
+  mpz_cdiv_q(n.get_mpz_t(), x.get_num_mpz_t(), x.get_den_mpz_t());
+  mpz_sqrt(root.get_mpz_t(), n.get_mpz_t());
+  if (root * root < n) root += 1;
+  return over(root, scale);
+}
+
 std::pair<Rational, Rational> sqrt_bracket(const Rational& q, unsigned bits) {
-  Integer n = q.get_num() * q.get_den(), r;
-  mpz_mul_2exp(n.get_mpz_t(), n.get_mpz_t(), 2 * bits);
-  mpz_sqrt(r.get_mpz_t(), n.get_mpz_t());
   Integer scale = q.get_den();
   mpz_mul_2exp(scale.get_mpz_t(), scale.get_mpz_t(), bits);
-  return {Rational(r) / Rational(scale), Rational(r + 1) / Rational(scale)};
+  const Rational lo = sqrt_below(q, scale);
+  return {lo, lo + Rational(1) / Rational(scale)};
 }
 
 std::string to_decimal(const Rational& q, int digits, Rounding rounding) {

@@ -1,5 +1,5 @@
-// Exact helpers on rationals that several modules need: the square root when it is rational, a bracket
-// of it otherwise, decimal text rounded in a stated direction, and the common denominator of a list.
+// Exact helpers on rationals that several modules need: the square root when it is rational, bounds of
+// it otherwise, decimal text rounded in a stated direction, and the common denominator of a list.
 #pragma once
 
 #include "core/rational.h"
@@ -14,9 +14,14 @@ namespace regrasp {
 // √q when q ≥ 0 is the square of a rational (in lowest terms), else none.
 std::optional<Rational> rational_sqrt(const Rational& q);
 
-// Rationals lo ≤ √q ≤ hi with hi − lo = 2^-bits / den(q), for rational q ≥ 0: lo = r / (den(q) 2^bits) and
-// hi = (r + 1) / (den(q) 2^bits), r the integer square root of num(q) den(q) 4^bits. hi > √q always, lo
-// = √q only when √q is such a fraction.
+// ⌊√q · scale⌋ / scale and ⌈√q · scale⌉ / scale, for rational q ≥ 0 and an integer scale > 0: the nearest
+// multiples of 1/scale below and above √q (both √q when it is one). The callers choose the scale: a
+// power of two for a relative precision, den(q) 2^bits for an absolute one.
+Rational sqrt_below(const Rational& q, const Integer& scale);
+Rational sqrt_above(const Rational& q, const Integer& scale);
+
+// Rationals lo ≤ √q < hi with hi − lo = 2^-bits / den(q), for rational q ≥ 0: lo = sqrt_below(q, D) and
+// hi = lo + 1/D for D = den(q) 2^bits (hi > √q even when lo = √q).
 std::pair<Rational, Rational> sqrt_bracket(const Rational& q, unsigned bits);
 
 enum class Rounding { down, up, nearest };  // towards −∞, towards +∞, half away from zero

@@ -3,6 +3,7 @@
 #include "core/sampling_region.h"
 
 #include "core/errors.h"
+#include "core/rational_math.h"
 #include "core/spanning_margin.h"
 
 #include <tbb/parallel_for.h>
@@ -86,14 +87,9 @@ Rational power_of_two(long e) {
 Rational sqrt_bound(const Rational& q, bool upper, long bits = kSqrtBits) {
   if (sgn(q) == 0) return 0;
   const long k = std::max(0L, bits - log2_estimate(q) / 2 + 1);  // q 4^k has >= 2 bits bits
-  Integer scaled_num = q.get_num(), root;
-  mpz_mul_2exp(scaled_num.get_mpz_t(), scaled_num.get_mpz_t(), 2 * k);
-  Integer n;
-  if (upper) mpz_cdiv_q(n.get_mpz_t(), scaled_num.get_mpz_t(), q.get_den_mpz_t());
-  else mpz_fdiv_q(n.get_mpz_t(), scaled_num.get_mpz_t(), q.get_den_mpz_t());
-  mpz_sqrt(root.get_mpz_t(), n.get_mpz_t());  // floor
-  if (upper && root * root < n) root += 1;
-  return Rational(root) * power_of_two(-k);
+  Integer scale = 1;
+  mpz_mul_2exp(scale.get_mpz_t(), scale.get_mpz_t(), static_cast<mp_bitcnt_t>(k));
+  return upper ? sqrt_above(q, scale) : sqrt_below(q, scale);
 }
 
 // x rounded down (up = false) or up (up = true) to a multiple of 2^e.

@@ -1,5 +1,5 @@
-// core/rational_math.h on known values: exact roots of rational squares, brackets that hold the root and
-// have the stated width, decimal text rounded down, up and to nearest, and common denominators.
+// core/rational_math.h on known values: exact roots of rational squares, bounds and brackets that hold the
+// root with the stated width, decimal text rounded down, up and to nearest, and common denominators.
 #include "core/rational_math.h"
 
 #include <gtest/gtest.h>
@@ -22,6 +22,29 @@ TEST(RationalMath, RationalSqrtOfSquaresOnly) {
   EXPECT_EQ(rational_sqrt(Rational(9, 2)), std::nullopt);  // square numerator only
   EXPECT_EQ(rational_sqrt(Rational(2, 9)), std::nullopt);  // square denominator only
   EXPECT_EQ(rational_sqrt(Rational(-4)), std::nullopt);
+}
+
+TEST(RationalMath, SqrtBelowAndAboveAreTheNearestMultiplesOfOneOverScale) {
+  for (const Rational& q : {Rational(2), Rational(1, 3), Rational(10, 7), Rational(1000003), Rational(1, 9)})
+    for (long s : {1L, 2L, 3L, 1024L, 1000000007L}) {
+      SCOPED_TRACE(::testing::Message() << q << " scale " << s);
+      const Integer scale(s);
+      const Rational lo = sqrt_below(q, scale), hi = sqrt_above(q, scale);
+      EXPECT_LE(lo * lo, q);
+      EXPECT_GE(hi * hi, q);
+      EXPECT_EQ(Rational(lo * scale).get_den(), 1);  // multiples of 1/scale
+      EXPECT_EQ(Rational(hi * scale).get_den(), 1);
+      EXPECT_LE(hi - lo, Rational(1) / Rational(scale));
+      // The nearest ones: one step further would cross √q.
+      const Rational step = Rational(1) / Rational(scale);
+      EXPECT_GT((lo + step) * (lo + step), q);
+      if (sgn(hi) > 0) EXPECT_LT((hi - step) * (hi - step), q);
+    }
+  EXPECT_EQ(sqrt_below(Rational(1, 9), Integer(8)), Rational(1, 4));  // √(1/9) 8 = 2.67
+  EXPECT_EQ(sqrt_above(Rational(1, 9), Integer(8)), Rational(3, 8));
+  EXPECT_EQ(sqrt_below(Rational(9, 4), Integer(2)), Rational(3, 2));  // on the grid: both exact
+  EXPECT_EQ(sqrt_above(Rational(9, 4), Integer(2)), Rational(3, 2));
+  EXPECT_EQ(sqrt_above(Rational(0), Integer(5)), Rational(0));
 }
 
 TEST(RationalMath, SqrtBracketHoldsTheRootWithTheStatedWidth) {

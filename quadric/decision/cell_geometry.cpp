@@ -6,7 +6,6 @@
 #include "quadric/decision/cell_geometry.h"
 
 #include "core/rational_math.h"
-
 #include "quadric/decision/algebraic_context.h"
 #include "quadric/faceted/piece_lp.h"
 #include "quadric/pencil_split.h"
@@ -20,7 +19,6 @@
 
 namespace regrasp {
 namespace {
-
 
 // A boundary patch of the cell, with the non-empty pieces whose outer faceted piece meets its region.
 struct CellPatch {
@@ -38,13 +36,13 @@ struct CellSurface {
   std::vector<std::size_t> patches;  // into CellWork::patches
 };
 
-
 Vec3q axis(int k) {
   Vec3q e{};
   (k == 0 ? e.x : k == 1 ? e.y : e.z) = 1;
   return e;
 }
 
+// The working state of one cell.
 struct CellWork {
   const AlgebraicContext& context;
   const Combo& combo;

@@ -31,16 +31,9 @@ Rational sqrt_bound(const Rational& q, int b, bool upper) {
   // q 4^k >= 4^b, so the integer root r >= 2^b and r <= sqrt(q) 2^k < r + 1.
   const long need = 2L * b + 1 + static_cast<long>(bit_length(q.get_den())) - static_cast<long>(bit_length(q.get_num()));
   const unsigned long k = static_cast<unsigned long>(std::max(0L, (need + 1) / 2));
-  Integer scaled = q.get_num(), root;
-  mpz_mul_2exp(scaled.get_mpz_t(), scaled.get_mpz_t(), 2 * k);
-  mpz_fdiv_q(scaled.get_mpz_t(), scaled.get_mpz_t(), q.get_den_mpz_t());
-  mpz_sqrt(root.get_mpz_t(), scaled.get_mpz_t());
-  if (upper) root += 1;
-  Integer den = 1;
-  mpz_mul_2exp(den.get_mpz_t(), den.get_mpz_t(), k);
-  Rational r(root, den);
-  r.canonicalize();
-  return r;
+  Integer scale = 1;
+  mpz_mul_2exp(scale.get_mpz_t(), scale.get_mpz_t(), k);
+  return upper ? sqrt_above(q, scale) : sqrt_below(q, scale);  // √q 2^k is not an integer: q is no square
 }
 
 // An exact rational point (c, s) on the unit circle at an angle within 2^-b of phi:
