@@ -16,7 +16,8 @@
 namespace regrasp {
 
 // A face on both sides puts the piece in its plane (P+ ∩ P− = F): w = −s N on the first such pair of
-// factors. Not checked (it always proves no interior or, with another factor, more).
+// factors, zero elsewhere. Not checked here: its sigma is 0 by construction (the maxima of −N·v and N·v
+// over F cancel), and the callers check it with the rest of the piece.
 std::optional<DualCertificate> same_face_certificate(const Polyhedron& polyhedron, const std::vector<PieceFace>& piece);
 
 // Two factors of faces sharing a vertex or an edge: w_i = w, w_j = −w with w = ±(N_i + t N_j) (or ±N_j).

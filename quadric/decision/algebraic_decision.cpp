@@ -603,7 +603,7 @@ PieceDecision AlgebraicPieceDecider::Impl::decide(const std::vector<PieceFace>& 
   }
   if (used.empty())
     throw DecisionFailure("AlgebraicPieceDecider: no generic direction for " + describe(piece) +
-                             (work.refusal.empty() ? "" : " (" + work.refusal + ")"));
+                          (work.refusal.empty() ? "" : " (" + work.refusal + ")"));
 
   if (work.in_piece.empty()) {
     out.status = PieceStatus::empty;
@@ -636,10 +636,9 @@ PieceDecision AlgebraicPieceDecider::Impl::decide(const std::vector<PieceFace>& 
     return out;
   }
   throw DecisionFailure("AlgebraicPieceDecider: " + describe(piece) +
-                           " is non-empty, but neither an interior point (inner faceted pieces up to " +
-                           std::to_string(kInnerLadderCap) + " ring facets) nor a proof of no interior was found");
+                        " is non-empty, but neither an interior point (inner faceted pieces up to " +
+                        std::to_string(kInnerLadderCap) + " ring facets) nor a proof of no interior was found");
 }
-
 
 AlgebraicPieceDecider::AlgebraicPieceDecider(const Polyhedron& polyhedron, const Rational& mu)
     : impl_(std::make_unique<Impl>(polyhedron, mu)) {}

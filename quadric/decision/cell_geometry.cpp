@@ -321,7 +321,6 @@ struct CellWork {
   }
 };
 
-
 }  // namespace
 
 struct FocusCellGeometry::Impl : AlgebraicContext {
