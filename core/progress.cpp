@@ -22,8 +22,7 @@ std::string seconds_text(double s) {
 Progress::Progress(std::string label, std::uint64_t total, bool quiet)
     : label_(std::move(label)),
       total_(total),
-      enabled_(!quiet && ::isatty(STDERR_FILENO) == 1),
-      start_(std::chrono::steady_clock::now()) {}
+      enabled_(!quiet && ::isatty(STDERR_FILENO) == 1) {}
 
 Progress::~Progress() {
   if (enabled_ && drawn_) std::fprintf(stderr, "\r\033[K");
@@ -51,8 +50,7 @@ std::string Progress::format(const std::string& label, std::uint64_t done, std::
 void Progress::advance(std::uint64_t count) {
   std::uint64_t done = done_.fetch_add(count, std::memory_order_relaxed) + count;
   if (!enabled_) return;
-  std::int64_t now = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                         std::chrono::steady_clock::now() - start_).count();
+  const auto now = static_cast<std::int64_t>(start_.seconds() * 1e9);
   std::int64_t due = next_draw_ns_.load(std::memory_order_relaxed);
   // One thread wins the redraw; the others carry on counting.
   if (now < due || !next_draw_ns_.compare_exchange_strong(due, now + kRedrawIntervalNs)) return;
@@ -66,14 +64,13 @@ void Progress::restart(std::string label, std::uint64_t total) {
   label_ = std::move(label);
   total_ = total;
   done_ = 0;
-  start_ = std::chrono::steady_clock::now();
+  start_.restart();
   next_draw_ns_ = 500'000'000;
 }
 
 void Progress::draw(std::uint64_t done) {
   std::lock_guard lock(draw_mutex_);
-  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  std::fprintf(stderr, "\r\033[K%s", format(label_, done, total_, seconds).c_str());
+  std::fprintf(stderr, "\r\033[K%s", format(label_, done, total_, start_.seconds()).c_str());
   std::fflush(stderr);
   drawn_ = true;
 }

@@ -2,8 +2,9 @@
 // most a few times per second; silent when stderr is not a terminal or when the user asked for quiet.
 #pragma once
 
+#include "core/stopwatch.h"
+
 #include <atomic>
-#include <chrono>
 #include <cstdint>
 #include <mutex>
 #include <string>
@@ -36,7 +37,7 @@ class Progress {
   std::uint64_t total_;
   bool enabled_;
   std::atomic<std::uint64_t> done_{0};
-  std::chrono::steady_clock::time_point start_;
+  Stopwatch start_;
   std::atomic<std::int64_t> next_draw_ns_{500'000'000};  // next allowed redraw; short runs draw nothing
   std::mutex draw_mutex_;
   bool drawn_ = false;

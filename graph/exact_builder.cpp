@@ -6,7 +6,8 @@
 #include "core/stopwatch.h"
 #include "core/union_volume.h"
 #include "quadric/certificates/pair_certificate.h"
-#include "quadric/decision/algebraic_decision.h"
+#include "quadric/decision/cell_geometry.h"
+#include "quadric/decision/piece_decision.h"
 
 #include <tbb/parallel_for.h>
 
@@ -28,7 +29,7 @@ struct Counts {
     fast += o.fast, algebraic += o.algebraic, cell_pieces += o.cell_pieces, face_pieces += o.face_pieces;
     link_pieces += o.link_pieces, pruned += o.pruned, separated += o.separated;
   }
-  void path(const PieceDecision& d) { ++(d.path == DecisionPath::fast ? fast : algebraic); }
+  void path(const PieceDecision& d) { ++(d.path == PiecePath::fast ? fast : algebraic); }
 };
 
 
@@ -76,7 +77,7 @@ class PairSeparations {
 PieceDecision separated_piece(const PairSeparations::Hit& hit, std::size_t factors) {
   PieceDecision d;
   d.status = PieceStatus::empty;
-  d.path = DecisionPath::fast;
+  d.path = PiecePath::fast;
   DualCertificate c{std::vector<Vec3q>(factors)};
   c.w[hit.k] = hit.w;
   c.w[hit.l] = -hit.w;
@@ -295,7 +296,7 @@ PieceCertificate piece_certificate(const PieceDecision& d, std::string sides) {
   c.algebraic_point = d.algebraic_point;
   if (d.certificate) c.dual = d.certificate->w;
   c.tangency = d.tangency;
-  c.path = d.path == DecisionPath::fast ? PiecePath::fast : PiecePath::algebraic;
+  c.path = d.path;
   return c;
 }
 
@@ -342,11 +343,11 @@ SwitchingGraph build_exact(const Polyhedron& polyhedron, const Rational& mu, std
 
   if (options.geometry) {
     start.restart();
-    const AlgebraicPieceDecider algebraic(polyhedron, mu);
+    const FocusCellGeometry cell_geometry(polyhedron, mu);
     std::vector<std::optional<CellGeometry>> geometry(combos.size());
     if (options.progress) options.progress->restart("exact geometry", combos.size());
     tbb::parallel_for(std::size_t{0}, combos.size(), [&](std::size_t i) {
-      if (cells[i].status != PieceStatus::empty) geometry[i] = algebraic.focus_cell_geometry(combos[i], cells[i].pieces);
+      if (cells[i].status != PieceStatus::empty) geometry[i] = cell_geometry.geometry(combos[i], cells[i].pieces);
       if (options.progress) options.progress->advance(1);
     });
     for (std::size_t i = 0; i < combos.size(); ++i) g.cells[combos[i]].geometry = std::move(geometry[i]);

@@ -82,7 +82,7 @@ void run(benchmark::State& state, Kind kind) {
     try {
       const PieceDecision d = decider.decide(piece);
       if (!count) return;
-      if (d.path == DecisionPath::algebraic) share["algebraic"] += 1;
+      if (d.path == PiecePath::algebraic) share["algebraic"] += 1;
       else if (d.status == PieceStatus::interior) share["interior"] += 1;
       else if (d.status == PieceStatus::empty) share["empty"] += 1;
       else share["touching_fast"] += 1;

@@ -2,6 +2,7 @@
 #include "graph/plan/wrench_closure.h"
 
 #include "core/exact_lp.h"
+#include "core/rational_math.h"
 
 #include <stdexcept>
 
@@ -11,8 +12,7 @@ namespace {
 using namespace exact_lp;
 
 std::array<Integer, 6> integer_wrench(const Wrench& w) {
-  Integer scale = 1;
-  for (const Rational& c : w) mpz_lcm(scale.get_mpz_t(), scale.get_mpz_t(), c.get_den().get_mpz_t());
+  const Integer scale = common_denominator(w);
   std::array<Integer, 6> out;
   for (std::size_t r = 0; r < 6; ++r) out[r] = Rational(w[r] * scale).get_num();
   return out;

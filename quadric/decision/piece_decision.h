@@ -4,9 +4,10 @@
 //
 // A piece is a list of factors (face, side). A face may appear twice, once per side: P+ ∩ P- = F, the
 // face polygon, which is how the builder asks whether two pieces of a cell meet on a face (SPEC §4).
-// Two paths decide: `fast` (a double solver proposes, exact arithmetic verifies: certificate_search)
-// and `algebraic` (SPEC §5: candidate points, CGAL's algebraic kernel). Whichever decides, the
-// decision carries data an independent checker re-verifies (regrasp check; papers/exact-method.md).
+// Two paths decide: `fast` (double LPs on faceted pieces propose, exact arithmetic verifies:
+// piece_decision.cpp) and `algebraic` (SPEC §5: candidate points, CGAL's algebraic kernel). Whichever
+// decides, the decision carries data an independent checker re-verifies (regrasp check;
+// papers/exact-method.md).
 
 #include "core/polyhedron.h"
 #include "core/union_volume.h"
@@ -26,11 +27,9 @@ enum class DecisionMode {
   algebraic_only,       // the algebraic path on every piece (--exact-only: proves it on its own)
 };
 
-enum class DecisionPath { fast, algebraic };
-
 struct PieceDecision {
   PieceStatus status = PieceStatus::empty;
-  DecisionPath path = DecisionPath::fast;
+  PiecePath path = PiecePath::fast;
   // interior: a rational point strictly inside every factor. touching: a rational point in every
   // factor, when one is known (shared polyhedron vertices and edges give them).
   std::optional<Vec3q> point;
@@ -51,9 +50,8 @@ class PieceDecider {
   ~PieceDecider();
   PieceDecision decide(const std::vector<PieceFace>& piece) const;
 
-  struct Impl;
-
  private:
+  struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 

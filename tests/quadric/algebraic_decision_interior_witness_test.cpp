@@ -40,7 +40,7 @@ TEST(AlgebraicInteriorWitness, CandidatesOnOneFlatSideOfThePiece) {
 
   const PieceDecision exact = PieceDecider(p, mu, DecisionMode::algebraic_only).decide(piece);
   EXPECT_EQ(exact.status, PieceStatus::interior);
-  EXPECT_EQ(exact.path, DecisionPath::algebraic);
+  EXPECT_EQ(exact.path, PiecePath::algebraic);
   ASSERT_TRUE(exact.point.has_value());
   EXPECT_TRUE(strictly_inside_all(p, mu, piece, *exact.point));
 
@@ -82,7 +82,7 @@ TEST(InnerInteriorPoint, StrictlyInsideOnInteriorPiecesAndNothingElsewhere) {
     for (const auto& piece : pieces) {
       if (interior == 6 && other == 4) break;
       const PieceDecision d = fast.decide(piece);
-      if (d.path != DecisionPath::fast) continue;
+      if (d.path != PiecePath::fast) continue;
       const bool is_interior = d.status == PieceStatus::interior;
       if (is_interior ? interior >= 6 : other >= 4) continue;
       ++(is_interior ? interior : other);

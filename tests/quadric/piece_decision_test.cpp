@@ -150,7 +150,7 @@ TEST(PieceDecision, TruncatedOctahedronAllAbovePiecesHoldTheCentre) {
     ASSERT_TRUE(strictly_in_piece(p, mu, piece, centre));  // the centre projects into every face
     const PieceDecision d = decider.decide(piece);
     EXPECT_EQ(d.status, PieceStatus::interior);
-    EXPECT_EQ(d.path, DecisionPath::fast);
+    EXPECT_EQ(d.path, PiecePath::fast);
   }
 }
 
@@ -298,7 +298,7 @@ TEST(PieceDecision, ExactTangencyAlongAnEdgeAndItsPerturbations) {
         EXPECT_TRUE(strictly_in_piece(p, mu, piece, *d.point));
       } else {
         EXPECT_EQ(d.status, PieceStatus::touching);
-        EXPECT_EQ(d.path, DecisionPath::fast);
+        EXPECT_EQ(d.path, PiecePath::fast);
         ASSERT_TRUE(d.certificate);
         EXPECT_EQ(check_dual_certificate(p, mu, piece, *d.certificate), DualCheck::proves_no_interior);
         EXPECT_TRUE(in_face_polygon(p, a, *d.point) && in_face_polygon(p, b, *d.point));

@@ -83,7 +83,7 @@ inline std::optional<std::string> independent_piece_failure(const Polyhedron& po
   certificate.status = status;
   certificate.point = point;
   certificate.dual = std::move(dual);
-  certificate.path = "fast";
+  certificate.path = PiecePath::fast;
   return GraphChecker(polyhedron, mu).piece_failure(factors, certificate);
 }
 
