@@ -301,4 +301,8 @@ PlanVerdict verify_plan(const Polyhedron& polyhedron, const Plan& plan, const Ve
   return Verifier(polyhedron, plan, options).run();
 }
 
+bool verifier_theta_positively_spans(const std::array<Vec3q, 4>& normals, const Rational& mu) {
+  return theta_spanning(normals, mu).spans;
+}
+
 }  // namespace regrasp

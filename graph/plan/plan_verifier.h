@@ -7,6 +7,7 @@
 #include "core/polyhedron.h"
 #include "graph/plan/plan.h"
 
+#include <array>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -36,5 +37,10 @@ struct VerifyOptions {
 
 // Inputs: the object (its geometry hash must match the plan's) and the plan.
 PlanVerdict verify_plan(const Polyhedron& polyhedron, const Plan& plan, const VerifyOptions& options = {});
+
+// SPEC §2 as the verifier decides it, by its own arithmetic (exact square roots, CORE::Expr): one of the
+// three independent implementations of the predicate, exposed so tests hold them to one another
+// (papers/decisions.md, "The trusted base").
+bool verifier_theta_positively_spans(const std::array<Vec3q, 4>& normals, const Rational& mu);
 
 }  // namespace regrasp

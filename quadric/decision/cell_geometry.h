@@ -6,10 +6,10 @@
 // patches the strips and cone sectors of every P_f^±, each system of their surfaces solved once, with the
 // exact statuses of its 16 pieces (PieceDecider's) only pruning. geometry() is thread-safe.
 
+#include "core/algebraic_point_data.h"
 #include "core/combos.h"
 #include "core/piece.h"
 #include "core/polyhedron.h"
-#include "core/algebraic_point_data.h"
 
 #include <array>
 #include <memory>

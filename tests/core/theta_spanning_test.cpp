@@ -16,25 +16,12 @@
 namespace regrasp {
 namespace {
 
+using testing::boundary_at_one_third;
+using testing::boundary_at_seven_twentyfourths;
 using testing::random_normals;
+using testing::regular_tetrahedron;
 
 using Quad = std::array<Vec3q, 4>;
-
-Quad regular_tetrahedron() { return {{{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}}}; }
-
-// Unit rational vectors: three on the circle z = 7/25 (radius 24/25), at azimuths 0 and
-// +-acos(-3/5), and the south pole. The facet of the three lies on z = 7/25, the other three
-// facets are farther (0.318 and 0.410), so sigma = 7/25 and the boundary is mu = tan(asin 7/25) = 7/24.
-Quad boundary_at_seven_twentyfourths() {
-  const Rational r(24, 25), z(7, 25);
-  return {{{r, 0, z}, {Rational(-3, 5) * r, Rational(4, 5) * r, z},
-           {Rational(-3, 5) * r, Rational(-4, 5) * r, z}, {0, 0, -1}}};
-}
-
-// Three integer normals (x, y, 1) with x^2 + y^2 = 9 (so |N| = sqrt(10) z, irrational lengths) and
-// the south pole: that facet lies on z = 1/sqrt(10), the others at 0.337 and 0.344, so the boundary
-// is mu = tan(asin(1/sqrt 10)) = 1/3 although sigma itself is irrational.
-Quad boundary_at_one_third() { return {{{195, 0, 65}, {-99, 168, 65}, {-99, -168, 65}, {0, 0, -1}}}; }
 
 bool filtered(const Quad& n, const Rational& mu) {
   return ThetaSpanning(std::vector<Vec3q>(n.begin(), n.end()), mu)(0, 1, 2, 3);
