@@ -1,6 +1,7 @@
 #include "core/rigid_motion.h"
 
 #include "core/make_polyhedron.h"
+#include "core/precondition.h"
 
 #include <stdexcept>
 
@@ -8,7 +9,7 @@ namespace regrasp {
 
 Matrix3q quaternion_rotation(const Integer& a, const Integer& b, const Integer& c, const Integer& d) {
   const Integer n = a * a + b * b + c * c + d * d;
-  if (n == 0) throw std::invalid_argument("quaternion_rotation: the zero quaternion is no rotation");
+  REGRASP_PRECONDITION(n != 0, "the zero quaternion is no rotation");
   auto entry = [&n](const Integer& numerator) {
     Rational q(numerator, n);
     q.canonicalize();

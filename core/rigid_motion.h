@@ -18,7 +18,7 @@ struct RigidMotion {
 
 // The rotation of the quaternion q = a + bi + cj + dk, scaled by 1/|q|²: every integer quaternion
 // gives an exactly orthogonal rational matrix with determinant 1 (and every rational rotation
-// arises so). Throws std::invalid_argument for q = 0.
+// arises so). Precondition: q != 0 (PreconditionError).
 Matrix3q quaternion_rotation(const Integer& a, const Integer& b, const Integer& c, const Integer& d);
 
 Vec3q operator*(const Matrix3q& m, const Vec3q& v);

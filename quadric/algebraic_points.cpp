@@ -2,6 +2,7 @@
 // (CGAL Algebraic_kernel_d_1 over GMP with MPFI): the only translation unit with these headers.
 #include "quadric/algebraic_points.h"
 
+#include "core/precondition.h"
 #include "core/rational_math.h"
 
 #include <CGAL/Algebraic_kernel_d_1.h>
@@ -675,7 +676,7 @@ std::vector<Rational> rational_roots(const std::vector<Rational>& coefficients) 
   std::vector<Z> c;
   for (const Rational& a : coefficients) c.push_back(to_gmpz(Rational(a * scale).get_num()));
   const Poly1 f(c.begin(), c.end());
-  if (CGAL::is_zero(f)) throw std::invalid_argument("rational_roots: the zero polynomial");
+  REGRASP_PRECONDITION(!CGAL::is_zero(f), "not the zero polynomial");
   if (f.degree() == 0) return {};
   const Poly1 g = CGAL::Polynomial_traits_d<Poly1>::Make_square_free()(f);
   // A rational root p/q (lowest terms) of g has q | lc(g): the multiple of 1/lc(g) nearest to a

@@ -1,5 +1,7 @@
 #include "quadric/quadric.h"
 
+#include "core/precondition.h"
+
 #include <stdexcept>
 
 namespace regrasp {
@@ -38,7 +40,7 @@ Quadric centred(const Mat3q& A, const Vec3q& v) {
 }
 
 Quadric product(const Quadric& l1, const Quadric& l2) {
-  if (!l1.is_affine() || !l2.is_affine()) throw std::invalid_argument("product: the factors must be affine");
+  REGRASP_PRECONDITION(l1.is_affine() && l2.is_affine(), "the factors must be affine");
   const Vec3q& a = l1.b;
   const Vec3q& b = l2.b;
   const Rational av[3] = {a.x, a.y, a.z}, bv[3] = {b.x, b.y, b.z};

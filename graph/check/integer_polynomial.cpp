@@ -1,5 +1,6 @@
 #include "graph/check/integer_polynomial.h"
 
+#include "core/precondition.h"
 #include "graph/check/rational_polynomial.h"
 
 #include <algorithm>
@@ -73,7 +74,7 @@ int sign_at(const IntegerPolynomial& p, const Integer& numerator, const Integer&
 int sign_at(const IntegerPolynomial& p, const Rational& t) { return sign_at(p, t.get_num(), t.get_den()); }
 
 IntegerPolynomial pseudo_remainder(const IntegerPolynomial& a, const IntegerPolynomial& b) {
-  if (b.is_zero()) throw std::invalid_argument("pseudo-division by the zero polynomial");
+  REGRASP_PRECONDITION(!b.is_zero(), "no pseudo-division by the zero polynomial");
   std::vector<Integer> r = a.coefficients();
   const std::vector<Integer>& d = b.coefficients();
   const Integer lead = abs(d.back());

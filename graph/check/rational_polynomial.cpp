@@ -57,7 +57,7 @@ RationalPolynomial operator*(const Rational& s, const RationalPolynomial& a) {
 }
 
 std::pair<RationalPolynomial, RationalPolynomial> divide(const RationalPolynomial& a, const RationalPolynomial& b) {
-  if (b.is_zero()) throw std::invalid_argument("division by the zero polynomial");
+  REGRASP_PRECONDITION(!b.is_zero(), "no division by the zero polynomial");
   std::vector<Rational> r = a.coefficients();
   const std::vector<Rational>& d = b.coefficients();
   const std::size_t n = d.size();
@@ -132,7 +132,7 @@ constexpr long kLargestExtraBits = 1024;
 }  // namespace
 
 std::size_t count_real_roots(const std::vector<RationalPolynomial>& sturm, const Rational& a, const Rational& b) {
-  if (sturm.empty()) throw std::invalid_argument("Sturm sequence of the zero polynomial");
+  REGRASP_PRECONDITION(!sturm.empty(), "not the zero polynomial");
   // Only a < b is checked: every caller has just computed the signs of sturm[0] at a and b.
   REGRASP_PRECONDITION(a < b, "an open interval (a, b)");
   return sign_changes(sturm, a) - sign_changes(sturm, b);

@@ -2,6 +2,7 @@
 #include "graph/plan/wrench_closure.h"
 
 #include "core/exact_lp.h"
+#include "core/precondition.h"
 #include "core/rational_math.h"
 
 #include <stdexcept>
@@ -38,7 +39,7 @@ std::size_t rank(std::vector<Wrench> rows) {
 }  // namespace
 
 WrenchClosure wrench_closure(const std::vector<Wrench>& wrenches) {
-  if (wrenches.empty()) throw std::invalid_argument("wrench_closure: no wrenches");
+  REGRASP_PRECONDITION(!wrenches.empty(), "at least one wrench");
   // Homogeneous form: some l with every l_j > 0 and sum l_j w_j = 0 exists iff one with every l_j >= 1 does
   // (scale it). Six equality rows and bounds only; minimising sum l_j gives the margin 1 / sum l_j.
   const int n = static_cast<int>(wrenches.size());

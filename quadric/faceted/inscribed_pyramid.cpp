@@ -3,6 +3,7 @@
 #include "quadric/faceted/inscribed_pyramid.h"
 
 #include "core/face_geometry.h"
+#include "core/precondition.h"
 #include "core/rational_math.h"
 
 #include <CGAL/Convex_hull_traits_adapter_2.h>
@@ -59,7 +60,7 @@ int inscribed_pyramid_bits(std::size_t ring) {
 
 FacetedPyramid inscribed_pyramid(const Polyhedron& polyhedron, std::size_t face, const Rational& mu,
                                  std::size_t ring) {
-  if (ring < 4) throw std::invalid_argument("inscribed_pyramid: at least 4 ring generators");
+  REGRASP_PRECONDITION(ring >= 4, "at least 4 ring generators");
   const int b = inscribed_pyramid_bits(ring);
   const Vec3q& N = polyhedron.faces[face].normal;
   // u, w ⊥ N with u × w ∝ N, |w| = |N||u|; u from the axis least aligned with N, so |N| / |u| <= sqrt(3/2).

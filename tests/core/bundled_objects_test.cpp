@@ -5,6 +5,7 @@
 #include "core/errors.h"
 #include "core/make_polyhedron.h"
 #include "core/object_properties.h"
+#include "core/precondition.h"
 #include "core/read_polyhedron.h"
 #include "core/rigid_motion.h"
 #include "core/volume.h"
@@ -84,7 +85,7 @@ TEST(QuaternionRotation, RandomQuaternionsGiveExactRotations) {
 }
 
 TEST(QuaternionRotation, ZeroQuaternionIsRefused) {
-  EXPECT_THROW(quaternion_rotation(0, 0, 0, 0), std::invalid_argument);
+  EXPECT_THROW(quaternion_rotation(0, 0, 0, 0), PreconditionError);
 }
 
 // --- convex hulls ---------------------------------------------------------------------------
