@@ -1,6 +1,7 @@
 #include "graph/graph_json.h"
 
 #include "core/errors.h"
+#include "core/precondition.h"
 #include "graph/json_reader.h"
 
 #include <nlohmann/json.hpp>
@@ -75,66 +76,104 @@ json parameter_json(const MethodParameter& p) {
   return std::visit([](const auto& value) { return json(value); }, p);
 }
 
-json document(const SwitchingGraph& g) {
-  json doc = json::object();
-  doc["format"] = kSwitchingGraphFormat;
-  doc["object"] = {{"path", g.object.path}, {"faces", g.object.faces}, {"hash", g.object.hash}};
-  doc["mu"] = to_string(g.mu);
-  json parameters = json::object();
-  for (const auto& [key, value] : g.method.parameters) parameters[key] = parameter_json(value);
-  doc["method"] = {{"name", g.method.name}, {"parameters", parameters}};
-  json& combos = doc["combos"] = json::array();
-  for (const Combo& c : g.combos) combos.push_back(combo_json(c));
-  json& cells = doc["cells"] = json::array();
-  for (const auto& [combo, cell] : g.cells) {
-    json components = cell.components ? json(*cell.components) : json(nullptr);
-    json c = {{"faces", combo_json(combo)},
-              {"status", to_string(cell.status)},
-              {"components", components},
-              {"witness", witness_json(cell.witness)}};
-    if (!cell.pieces.empty()) c["pieces"] = pieces_json(cell.pieces);
-    if (cell.geometry) c["geometry"] = geometry_json(*cell.geometry);
-    cells.push_back(std::move(c));
-  }
-  json& links = doc["links"] = json::array();
-  for (const auto& [key, link] : g.links) {
-    json l = {{"cells", json::array({combo_json(key.first), combo_json(key.second)})},
-              {"status", to_string(link.status)},
-              {"witness", witness_json(link.witness)}};
-    if (!link.pieces.empty()) l["pieces"] = pieces_json(link.pieces);
-    links.push_back(std::move(l));
-  }
-  doc["stats"] = json(g.stats);
-  doc["timing"] = json(g.timing);
-  return doc;
+json cell_json(const Combo& combo, const Cell& cell) {
+  json components = cell.components ? json(*cell.components) : json(nullptr);
+  json c = {{"faces", combo_json(combo)},
+            {"status", to_string(cell.status)},
+            {"components", components},
+            {"witness", witness_json(cell.witness)}};
+  if (!cell.pieces.empty()) c["pieces"] = pieces_json(cell.pieces);
+  if (cell.geometry) c["geometry"] = geometry_json(*cell.geometry);
+  return c;
+}
+
+json link_json(const LinkKey& key, const Link& link) {
+  json l = {{"cells", json::array({combo_json(key.first), combo_json(key.second)})},
+            {"status", to_string(link.status)},
+            {"witness", witness_json(link.witness)}};
+  if (!link.pieces.empty()) l["pieces"] = pieces_json(link.pieces);
+  return l;
 }
 
 std::string compact(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
 
-// Top-level keys one per line; the members of second-level objects and arrays one per line, each
-// printed compactly: a cell or a link is one line, so files diff well and stay small.
-void print(std::ostream& out, const json& doc) {
-  out << "{\n";
-  std::size_t k = 0;
-  for (auto it = doc.begin(); it != doc.end(); ++it, ++k) {
-    out << "  " << compact(it.key()) << ": ";
-    const json& v = it.value();
-    if ((v.is_object() || v.is_array()) && !v.empty()) {
-      out << (v.is_object() ? "{\n" : "[\n");
-      std::size_t i = 0;
-      for (auto e = v.begin(); e != v.end(); ++e, ++i) {
-        out << "    ";
-        if (v.is_object()) out << compact(e.key()) << ": ";
-        out << compact(e.value()) << (i + 1 < v.size() ? ",\n" : "\n");
-      }
-      out << "  " << (v.is_object() ? "}" : "]");
-    } else {
-      out << compact(v);
+// One top-level key and its value; a non-empty object or array has one member per line.
+void write_member(std::ostream& out, const char* key, const json& value, bool last) {
+  out << "  " << compact(key) << ": ";
+  if ((value.is_object() || value.is_array()) && !value.empty()) {
+    out << (value.is_object() ? "{\n" : "[\n");
+    std::size_t i = 0;
+    for (auto e = value.begin(); e != value.end(); ++e, ++i) {
+      out << "    ";
+      if (value.is_object()) out << compact(e.key()) << ": ";
+      out << compact(e.value()) << (i + 1 < value.size() ? ",\n" : "\n");
     }
-    out << (k + 1 < doc.size() ? ",\n" : "\n");
+    out << "  " << (value.is_object() ? "}" : "]");
+  } else {
+    out << compact(value);
   }
-  out << "}\n";
+  out << (last ? "\n" : ",\n");
 }
+
+}  // namespace
+
+// The layout: top-level keys in sorted order, one per line; the members of second-level objects and
+// arrays one per line, each printed compactly (a cell or a link is one line, so files diff well and stay
+// small). The keys sort as cells, combos, format, links, method, mu, object, stats, timing: cells come
+// first and links before the counts, which is what lets a build hand them over as it decides them.
+SwitchingGraphWriter::SwitchingGraphWriter(std::ostream& out) : out_(out) { out_ << "{\n"; }
+
+void SwitchingGraphWriter::element(const std::string& text) {
+  out_ << (elements_ == 0 ? "[\n    " : ",\n    ") << text;
+  ++elements_;
+}
+
+void SwitchingGraphWriter::open(const char* key) { out_ << "  " << compact(key) << ": "; }
+
+void SwitchingGraphWriter::close_array(bool last) {
+  out_ << (elements_ == 0 ? "[]" : "\n  ]") << (last ? "\n" : ",\n");
+  elements_ = 0;
+}
+
+void SwitchingGraphWriter::cell(const Combo& combo, const Cell& cell) {
+  REGRASP_PRECONDITION(stage_ == Stage::cells, "cells come first");
+  if (elements_ == 0) open("cells");
+  element(compact(cell_json(combo, cell)));
+}
+
+void SwitchingGraphWriter::combos(const std::vector<Combo>& combos) {
+  REGRASP_PRECONDITION(stage_ == Stage::cells, "combos follow the cells, once");
+  if (elements_ == 0) open("cells");
+  close_array(false);
+  open("combos");
+  for (const Combo& c : combos) element(compact(combo_json(c)));
+  close_array(false);
+  write_member(out_, "format", kSwitchingGraphFormat, false);
+  stage_ = Stage::links;
+}
+
+void SwitchingGraphWriter::link(const LinkKey& key, const Link& link) {
+  REGRASP_PRECONDITION(stage_ == Stage::links, "links follow the combos");
+  if (elements_ == 0) open("links");
+  element(compact(link_json(key, link)));
+}
+
+void SwitchingGraphWriter::finish(const SwitchingGraph& g) {
+  REGRASP_PRECONDITION(stage_ == Stage::links, "finish follows the combos");
+  if (elements_ == 0) open("links");
+  close_array(false);
+  json parameters = json::object();
+  for (const auto& [key, value] : g.method.parameters) parameters[key] = parameter_json(value);
+  write_member(out_, "method", {{"name", g.method.name}, {"parameters", parameters}}, false);
+  write_member(out_, "mu", to_string(g.mu), false);
+  write_member(out_, "object", {{"path", g.object.path}, {"faces", g.object.faces}, {"hash", g.object.hash}}, false);
+  write_member(out_, "stats", json(g.stats), false);
+  write_member(out_, "timing", json(g.timing), true);
+  out_ << "}\n";
+  stage_ = Stage::done;
+}
+
+namespace {
 
 // ---------------------------------------------------------------- reading
 
@@ -409,7 +448,13 @@ class GraphReader : public JsonReader {
 
 }  // namespace
 
-void write_switching_graph(std::ostream& out, const SwitchingGraph& g) { print(out, document(g)); }
+void write_switching_graph(std::ostream& out, const SwitchingGraph& g) {
+  SwitchingGraphWriter writer(out);
+  for (const auto& [combo, cell] : g.cells) writer.cell(combo, cell);
+  writer.combos(g.combos);
+  for (const auto& [key, link] : g.links) writer.link(key, link);
+  writer.finish(g);
+}
 
 std::string switching_graph_json(const SwitchingGraph& g) {
   std::ostringstream out;

@@ -1,6 +1,7 @@
 // The regrasp-switching-graph/1 JSON: exact round trips, deterministic bytes, and a clear InputError
 // for every kind of malformed or mismatched document.
 #include "core/errors.h"
+#include "core/precondition.h"
 #include "graph/graph_json.h"
 
 #include <gtest/gtest.h>
@@ -127,6 +128,62 @@ TEST(GraphJson, TopLevelKeysAreSortedAndOneCellPerLine) {
   EXPECT_EQ(keys, (std::vector<std::string>{"cells", "combos", "format", "links", "method", "mu", "object", "stats",
                                             "timing"}));
   EXPECT_EQ(cell_lines, 4u);
+}
+
+// The layout of papers/switching-graph-format.md, printed here independently from a parsed document:
+// top-level keys one per line, each member of a second-level object or array on a line of its own,
+// compact. The writer, which never holds the document, must produce exactly these bytes.
+std::string documented_layout(const nlohmann::json& doc) {
+  auto compact = [](const nlohmann::json& j) { return j.dump(); };
+  std::string out = "{\n";
+  std::size_t k = 0;
+  for (auto it = doc.begin(); it != doc.end(); ++it, ++k) {
+    out += "  " + compact(it.key()) + ": ";
+    const nlohmann::json& v = it.value();
+    if ((v.is_object() || v.is_array()) && !v.empty()) {
+      out += v.is_object() ? "{\n" : "[\n";
+      std::size_t i = 0;
+      for (auto e = v.begin(); e != v.end(); ++e, ++i)
+        out += "    " + (v.is_object() ? compact(e.key()) + ": " : std::string()) + compact(e.value()) +
+               (i + 1 < v.size() ? ",\n" : "\n");
+      out += v.is_object() ? "  }" : "  ]";
+    } else {
+      out += compact(v);
+    }
+    out += k + 1 < doc.size() ? ",\n" : "\n";
+  }
+  return out + "}\n";
+}
+
+TEST(GraphJson, StreamedBytesFollowTheDocumentedLayout) {
+  SwitchingGraph empty = example_graph();
+  empty.cells.clear();
+  empty.links.clear();
+  empty.combos.clear();
+  update_counts(empty);
+  for (const SwitchingGraph& g : {example_graph(), empty}) {
+    std::ostringstream streamed;
+    SwitchingGraphWriter writer(streamed);
+    for (const auto& [combo, cell] : g.cells) writer.cell(combo, cell);
+    writer.combos(g.combos);
+    for (const auto& [key, link] : g.links) writer.link(key, link);
+    writer.finish(g);
+    EXPECT_EQ(streamed.str(), documented_layout(nlohmann::json::parse(streamed.str())));
+    EXPECT_EQ(streamed.str(), switching_graph_json(g));
+    EXPECT_EQ(read_text(streamed.str()), g);
+  }
+}
+
+TEST(GraphJson, StreamedPartsMustComeInTheFormatsOrder) {
+  const SwitchingGraph g = example_graph();
+  std::ostringstream out;
+  SwitchingGraphWriter writer(out);
+  EXPECT_THROW(writer.link(g.links.begin()->first, g.links.begin()->second), PreconditionError);
+  writer.combos(g.combos);
+  EXPECT_THROW(writer.cell(g.cells.begin()->first, g.cells.begin()->second), PreconditionError);
+  EXPECT_THROW(writer.combos(g.combos), PreconditionError);
+  writer.finish(g);
+  EXPECT_THROW(writer.finish(g), PreconditionError);
 }
 
 TEST(GraphJson, MatchingObjectIsAccepted) {
