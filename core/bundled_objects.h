@@ -5,8 +5,8 @@
 #include "core/convex_hull.h"
 #include "core/make_polyhedron.h"
 #include "core/object_properties.h"
-#include "core/write_off.h"
 #include "core/random_polyhedron.h"
+#include "core/write_off.h"
 
 #include <algorithm>
 #include <array>

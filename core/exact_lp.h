@@ -1,6 +1,8 @@
 // CGAL's exact LP solver as regrasp uses it: integer input (CGAL::Gmpz) and exact rational output. The one
 // home of the solver's setup, for the piece LP (quadric/faceted/piece_lp) and the wrench LP (graph/plan).
 #pragma once
+//
+// The one header that includes CGAL: include it from a .cpp only, so CGAL stays out of every other header.
 
 #include "core/rational.h"
 

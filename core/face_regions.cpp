@@ -1,9 +1,9 @@
 #include "core/face_regions.h"
 
-#include "core/face_geometry.h"
-#include "core/rational_math.h"
 #include "core/errors.h"
+#include "core/face_geometry.h"
 #include "core/precondition.h"
+#include "core/rational_math.h"
 
 #include <array>
 #include <stdexcept>

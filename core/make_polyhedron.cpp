@@ -1,8 +1,8 @@
 #include "core/make_polyhedron.h"
 
+#include "core/errors.h"
 #include "core/face_crossing.h"
 #include "core/face_geometry.h"
-#include "core/errors.h"
 #include "core/merge_coplanar_facets.h"
 #include "core/point_order.h"
 

@@ -18,7 +18,7 @@ std::optional<Rational> rational_sqrt(const Rational& q) {
 
 namespace {
 
-// ⌊√x⌋ = ⌊√⌊x⌋⌋ and ⌈√x⌉ = ⌈√⌈x⌉⌉ for rational x ≥ 0, over `scale`.
+// root / scale in lowest terms.
 Rational over(const Integer& root, const Integer& scale) {
   Rational r(root, scale);
   r.canonicalize();
@@ -27,6 +27,7 @@ Rational over(const Integer& root, const Integer& scale) {
 
 }  // namespace
 
+// With x = q scale²: ⌊√x⌋ = ⌊√⌊x⌋⌋ and ⌈√x⌉ = ⌈√⌈x⌉⌉ for rational x ≥ 0, so integer roots suffice.
 Rational sqrt_below(const Rational& q, const Integer& scale) {
   const Rational x = q * scale * scale;
   Integer n, root;

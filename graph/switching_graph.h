@@ -2,11 +2,11 @@
 // between cells sharing three faces, and what the run did (method, parameters, counts, timing).
 #pragma once
 
+#include "core/algebraic_point_data.h"
 #include "core/combos.h"
 #include "core/piece.h"
 #include "core/rational.h"
 #include "core/vec3.h"
-#include "core/algebraic_point_data.h"
 
 #include <array>
 #include <cstddef>

@@ -9,9 +9,9 @@
 // algebraic_points.cpp. Method: papers/exact-method.md §3. Copies share state that refining α mutates:
 // one point (and its copies) must not be used by two threads at once.
 
+#include "core/algebraic_point_data.h"
 #include "core/rational.h"
 #include "core/vec3.h"
-#include "core/algebraic_point_data.h"
 #include "quadric/quadric.h"
 
 #include <array>

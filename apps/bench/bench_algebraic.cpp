@@ -5,9 +5,9 @@
 // Surfaces: vertex cones, strips and planes of faces of random-42 (the 42-face hull of seed 4,
 // core/random_polyhedron.h, coordinates ~1000) at mu = 1/5. Each benchmark cycles through the same 16
 // face triples (a, b, c), the first ones in a fixed order whose three vertex cones meet in a real point.
+#include "core/random_polyhedron.h"
 #include "quadric/algebraic_points.h"
 #include "quadric/boundary_patches.h"
-#include "core/random_polyhedron.h"
 
 #include <benchmark/benchmark.h>
 

@@ -6,8 +6,8 @@
 #include "core/piece.h"
 #include "core/read_polyhedron.h"
 #include "quadric/certificates/inner_interior_point.h"
-#include "quadric/faceted/inscribed_pyramid.h"
 #include "quadric/decision/piece_decision.h"
+#include "quadric/faceted/inscribed_pyramid.h"
 
 #include <benchmark/benchmark.h>
 

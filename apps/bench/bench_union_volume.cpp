@@ -5,8 +5,8 @@
 // and a random convex hull with 42 triangles, all with exact rational vertices; points uniform in the
 // cube of 4x the bounding box about its centre (the paper's sampling region).
 #include "core/make_polyhedron.h"
-#include "core/union_volume.h"
 #include "core/random_polyhedron.h"
+#include "core/union_volume.h"
 
 #include <benchmark/benchmark.h>
 

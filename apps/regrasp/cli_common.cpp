@@ -1,7 +1,7 @@
 #include "apps/regrasp/cli_common.h"
 
-#include "core/geometry_hash.h"
 #include "core/errors.h"
+#include "core/geometry_hash.h"
 #include "core/read_polyhedron.h"
 
 #include <filesystem>

@@ -7,9 +7,9 @@
 #include "core/sampling_region.h"
 #include "graph/exact_builder.h"
 #include "graph/graph_json.h"
+#include "graph/plan/grasp_spec.h"
 #include "graph/plan/plan_json.h"
 #include "graph/plan/plan_pictures.h"
-#include "graph/plan/grasp_spec.h"
 #include "graph/plan/plan_search.h"
 #include "graph/sampling_builder.h"
 

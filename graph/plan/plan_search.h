@@ -13,12 +13,12 @@
 
 #include "core/polyhedron.h"
 #include "core/union_volume.h"
-#include "graph/plan/cell_portals.h"
-#include "graph/plan/plan_moves.h"
-#include "graph/plan/grasp_validity.h"
-#include "graph/plan/plan_failure.h"
-#include "graph/plan/plan.h"
 #include "graph/plan/cell_graph.h"
+#include "graph/plan/cell_portals.h"
+#include "graph/plan/grasp_validity.h"
+#include "graph/plan/plan.h"
+#include "graph/plan/plan_failure.h"
+#include "graph/plan/plan_moves.h"
 #include "graph/switching_graph.h"
 
 #include <array>

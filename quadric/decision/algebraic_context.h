@@ -5,8 +5,8 @@
 // Not a public header: algebraic_decision.cpp and cell_geometry.cpp build on it (papers/exact-method.md
 // §2 for pieces, §6.5 for cells).
 
-#include "core/polyhedron.h"
 #include "core/piece.h"
+#include "core/polyhedron.h"
 #include "quadric/algebraic_points.h"
 #include "quadric/boundary_patches.h"
 #include "quadric/decision/pruning_regions.h"

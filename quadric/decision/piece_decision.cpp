@@ -3,16 +3,16 @@
 // leaves open goes to the algebraic path.
 #include "quadric/decision/piece_decision.h"
 
-#include "quadric/decision/algebraic_decision.h"
+#include "core/strict_inside.h"
 #include "quadric/certificates/basis_certificate.h"
 #include "quadric/certificates/certificate_filter.h"
 #include "quadric/certificates/dual_certificate.h"
 #include "quadric/certificates/edge_certificate.h"
 #include "quadric/certificates/no_interior_certificate.h"
+#include "quadric/certificates/touching_witness.h"
+#include "quadric/decision/algebraic_decision.h"
 #include "quadric/faceted/faceted_rows.h"
 #include "quadric/faceted/lp_frame.h"
-#include "core/strict_inside.h"
-#include "quadric/certificates/touching_witness.h"
 
 #include <mutex>
 

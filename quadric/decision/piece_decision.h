@@ -9,9 +9,9 @@
 // decides, the decision carries data an independent checker re-verifies (regrasp check;
 // papers/exact-method.md).
 
+#include "core/algebraic_point_data.h"
 #include "core/polyhedron.h"
 #include "core/union_volume.h"
-#include "core/algebraic_point_data.h"
 #include "quadric/certificates/certificate_check.h"
 #include "quadric/faceted/piece_lp.h"
 

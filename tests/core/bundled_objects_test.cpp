@@ -6,10 +6,10 @@
 #include "core/make_polyhedron.h"
 #include "core/object_properties.h"
 #include "core/precondition.h"
+#include "core/random_polyhedron.h"
 #include "core/read_polyhedron.h"
 #include "core/rigid_motion.h"
 #include "core/volume.h"
-#include "core/random_polyhedron.h"
 
 #include <gtest/gtest.h>
 

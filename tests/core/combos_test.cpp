@@ -3,10 +3,10 @@
 // monotonicity of the exact angle keys the range search sorts and boxes by.
 #include "core/combos.h"
 
+#include "core/random_polyhedron.h"
 #include "core/read_polyhedron.h"
 #include "core/rigid_motion.h"
 #include "core/sphere_sort_keys.h"
-#include "core/random_polyhedron.h"
 #include "tests/support/spanning_test_support.h"
 
 #include <gtest/gtest.h>

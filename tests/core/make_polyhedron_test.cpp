@@ -1,8 +1,8 @@
 // make_polyhedron on valid objects: exact primitive internal normals known by hand, and merging of
 // coplanar facets (triangulated cubes merge back to the cube; a non-convex union does not merge).
+#include "core/errors.h"
 #include "core/face_crossing.h"
 #include "core/face_geometry.h"
-#include "core/errors.h"
 #include "core/make_polyhedron.h"
 
 #include <gtest/gtest.h>

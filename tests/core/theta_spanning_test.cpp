@@ -3,9 +3,9 @@
 #include "core/theta_spanning.h"
 
 #include "core/errors.h"
+#include "core/random_polyhedron.h"
 #include "core/rigid_motion.h"
 #include "core/spanning_margin.h"
-#include "core/random_polyhedron.h"
 #include "tests/support/spanning_test_support.h"
 
 #include <gtest/gtest.h>

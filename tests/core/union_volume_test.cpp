@@ -5,9 +5,9 @@
 #include "core/contact_region.h"
 #include "core/errors.h"
 #include "core/make_polyhedron.h"
+#include "core/random_polyhedron.h"
 #include "core/rigid_motion.h"
 #include "core/union_volume.h"
-#include "core/random_polyhedron.h"
 
 #include <gtest/gtest.h>
 

@@ -4,12 +4,12 @@
 // exact locate in the TRUE union volumes is interior in the outer graph; inner witnesses are inside the
 // true union volumes.
 #include "core/combos.h"
+#include "core/random_polyhedron.h"
 #include "core/read_polyhedron.h"
 #include "core/union_volume.h"
 #include "graph/faceted_builder.h"
 #include "quadric/decision/piece_decision.h"
 #include "quadric/faceted/faceted_volume.h"
-#include "core/random_polyhedron.h"
 
 #include <gtest/gtest.h>
 

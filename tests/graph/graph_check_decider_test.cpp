@@ -3,8 +3,8 @@
 // check, on both paths; so do the pieces that list a face on both sides.
 #include "core/combos.h"
 #include "core/read_polyhedron.h"
-#include "graph/exact_builder.h"
 #include "graph/check/graph_check.h"
+#include "graph/exact_builder.h"
 #include "quadric/decision/piece_decision.h"
 
 #include <gtest/gtest.h>

@@ -1,8 +1,8 @@
 // Start validation and the plan verifier on constructed cases whose answers are known analytically: the
 // regular octahedron |x| + |y| + |z| <= 1, and corrupted copies of a plan the verifier accepts.
 #include "graph/plan/grasp_validity.h"
-#include "graph/plan/plan_verifier.h"
 #include "graph/plan/plan_search.h"
+#include "graph/plan/plan_verifier.h"
 #include "tests/support/plan_support.h"
 #include "tests/support/run_command.h"
 

@@ -6,10 +6,10 @@
 #include "core/read_polyhedron.h"
 #include "core/rigid_motion.h"
 #include "core/union_volume.h"
-#include "quadric/decision/algebraic_decision.h"
-#include "quadric/decision/piece_decision.h"
 #include "quadric/boundary_patches.h"
 #include "quadric/certificates/inner_interior_point.h"
+#include "quadric/decision/algebraic_decision.h"
+#include "quadric/decision/piece_decision.h"
 #include "quadric/faceted/piece_lp.h"
 
 #include "tests/support/piece_support.h"

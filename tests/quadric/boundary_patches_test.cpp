@@ -4,11 +4,11 @@
 // algebraic points that the patches place exactly.
 #include "quadric/boundary_patches.h"
 
-#include "core/precondition.h"
 #include "core/make_polyhedron.h"
+#include "core/precondition.h"
+#include "core/random_polyhedron.h"
 #include "core/union_volume.h"
 #include "quadric/algebraic_points.h"
-#include "core/random_polyhedron.h"
 
 #include <gtest/gtest.h>
 

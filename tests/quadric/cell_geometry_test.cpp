@@ -12,10 +12,10 @@
 #include "core/read_polyhedron.h"
 #include "core/rigid_motion.h"
 #include "core/union_volume.h"
-#include "quadric/decision/cell_geometry.h"
 #include "quadric/boundary_patches.h"
-#include "quadric/faceted/faceted_volume.h"
+#include "quadric/decision/cell_geometry.h"
 #include "quadric/decision/piece_decision.h"
+#include "quadric/faceted/faceted_volume.h"
 #include "quadric/faceted/piece_lp.h"
 
 #include "tests/support/piece_support.h"

@@ -5,9 +5,9 @@
 #include "core/random_polyhedron.h"
 #include "quadric/certificates/certificate_check.h"
 #include "quadric/certificates/certificate_filter.h"
+#include "quadric/decision/piece_decision.h"
 #include "quadric/faceted/double_piece_lp.h"
 #include "quadric/faceted/faceted_volume.h"
-#include "quadric/decision/piece_decision.h"
 #include "quadric/faceted/piece_lp.h"
 
 #include <gtest/gtest.h>

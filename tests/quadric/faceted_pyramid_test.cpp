@@ -2,10 +2,10 @@
 // cone tests written out again here, random directions (inner pyramid ⊆ cone ⊆ outer pyramid), and the
 // TRUE union volume's exact locate (inner faceted volume ⊆ P± ⊆ outer faceted volume).
 #include "core/precondition.h"
+#include "core/random_polyhedron.h"
 #include "core/union_volume.h"
 #include "quadric/faceted/faceted_pyramid.h"
 #include "quadric/faceted/faceted_volume.h"
-#include "core/random_polyhedron.h"
 
 #include <gtest/gtest.h>
 

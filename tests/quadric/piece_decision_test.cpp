@@ -7,8 +7,8 @@
 #include "core/random_polyhedron.h"
 #include "core/read_polyhedron.h"
 #include "quadric/certificates/certificate_check.h"
-#include "quadric/faceted/faceted_rows.h"
 #include "quadric/decision/piece_decision.h"
+#include "quadric/faceted/faceted_rows.h"
 
 #include "tests/support/piece_support.h"
 

@@ -5,8 +5,8 @@
 // by the independent checker (the exact graph of such an object through the CLI: tests/cli/graph_command_strip_cone_test.cpp).
 #include "core/convex_hull.h"
 #include "core/union_volume.h"
-#include "graph/exact_builder.h"
 #include "graph/check/graph_check.h"
+#include "graph/exact_builder.h"
 #include "quadric/algebraic_points.h"
 #include "quadric/decision/piece_decision.h"
 #include "quadric/tangent_line.h"
